@@ -391,6 +391,23 @@ template <real_scalar T>
 template <real_scalar T>
 [[nodiscard]] QUATREGION_FORCE_INLINE inline vector3<T> rotate(
     const quaternion<T>& q_in, const std::type_identity_t<vector3<T>>& v_in) noexcept {
+  if constexpr (std::is_same_v<T, float>) {
+    // float: the same formula in double, which needs no rescale at all. Every finite float
+    // has |x| in [2^-149, 2^128), so no product of three of them (|q|^2 |v| and u x (u x v)
+    // are the largest and smallest: 2^-447 .. 2^384) leaves the normal doubles, and the one
+    // rounding to float at the end is the only one that a float result can see (the double
+    // evaluation is ~2^-50 relative). Branch-free and without the exponent arithmetic, a
+    // caller's loop vectorises (when q is loop-invariant, s is hoisted out of it).
+    const double w = q_in.w, x = q_in.x, y = q_in.y, z = q_in.z;
+    const double vx = v_in.x(), vy = v_in.y(), vz = v_in.z();
+    const double s = 2.0 / (w * w + x * x + y * y + z * z);
+    const double tx = s * (y * vz - z * vy);
+    const double ty = s * (z * vx - x * vz);
+    const double tz = s * (x * vy - y * vx);
+    return vector3<T>(static_cast<float>(vx + w * tx + (y * tz - z * ty)),
+                      static_cast<float>(vy + w * ty + (z * tx - x * tz)),
+                      static_cast<float>(vz + w * tz + (x * ty - y * tx)));
+  }
   // v' = v + 2w (u x v) + 2 u x (u x v), divided through by |q|^2 for non-unit q. Spelled
   // out per component (the same operations in the same order as the vector expression).
   // The exact rescales of q and v (detail::rescaled: 2^-e from the largest component when the

@@ -10,6 +10,7 @@
 #include <quatregion/quaternion.hpp>
 #include <quatregion/rotation_matrix.hpp>
 #include <quatregion/scaling.hpp>
+#include <random>
 #include <vector>
 
 #include "support/catch.hpp"
@@ -254,4 +255,57 @@ TEST_CASE("scaling: rotate keeps huge vectors finite unless the result is not", 
   CHECK(r.y() == Approx(1.7e308));
   CHECK(std::fabs(r.x()) < 1e293);
   CHECK(rotate(q, Eigen::Vector3d(5e-324, 0, 0)).y() == 5e-324);
+}
+
+TEST_CASE("scaling: float rotate is exact-scaled over the whole float range", "[scaling]") {
+  // rotate<float> evaluates in double (no rescale): every finite non-zero float q and every
+  // finite float v, from the subnormals to FLT_MAX, give the double result of the same inputs
+  // rounded once to float (to 1 ulp), finite unless the rotated vector itself overflows.
+  auto g = test::make_engine(71);
+  std::uniform_real_distribution<double> exponent(-149.0, 127.9);
+  std::uniform_real_distribution<double> sign(-1.0, 1.0);
+  const auto some = [&] {
+    const float m = static_cast<float>(std::exp2(exponent(g)));
+    return sign(g) < 0 ? -m : m;
+  };
+  for (int i = 0; i < 20000; ++i) {
+    const float qs = static_cast<float>(std::exp2(exponent(g)));
+    const quaternion<float> u = test::random_unit_quaternion<float>(g);
+    const quaternion<float> q = quaternion<float>::wxyz(u.w * qs, u.x * qs, u.y * qs, u.z * qs);
+    if (squared_norm(quaternion<double>::wxyz(q.w, q.x, q.y, q.z)) == 0.0) {
+      continue;  // the product underflowed to zero: not a rotation
+    }
+    const Eigen::Vector3f v(some(), i % 3 == 0 ? 0.0F : some(), some());
+    const Eigen::Vector3f r = rotate(q, v);
+    const Eigen::Vector3d rd =
+        rotate(quaternion<double>::wxyz(q.w, q.x, q.y, q.z), v.cast<double>());
+    INFO("q " << q.w << ' ' << q.x << ' ' << q.y << ' ' << q.z << " v " << v.transpose());
+    bool overflows = false;
+    for (int k = 0; k < 3; ++k) {
+      const double want = rd[k];
+      if (std::fabs(want) >= static_cast<double>(std::numeric_limits<float>::max())) {
+        overflows = true;  // the rotated component itself overflows float
+        continue;
+      }
+      const float lo =
+          std::nextafter(static_cast<float>(want), -std::numeric_limits<float>::infinity());
+      const float hi =
+          std::nextafter(static_cast<float>(want), std::numeric_limits<float>::infinity());
+      CHECK(std::isfinite(r[k]));
+      CHECK(r[k] >= lo);
+      CHECK(r[k] <= hi);
+    }
+    if (!overflows) {
+      CHECK(std::fabs(r.cast<double>().norm() - v.cast<double>().norm()) <=
+            4e-7 * v.cast<double>().norm() + 1e-44);
+    }
+  }
+  // The extremes by hand: a subnormal q, a vector at FLT_MAX, the smallest subnormal vector.
+  const quaternion<float> tiny = quaternion<float>::wxyz(0, 0, 0, 1e-45F);  // 180 deg about z
+  CHECK(rotate(tiny, Eigen::Vector3f(1, 2, 3)) == Eigen::Vector3f(-1, -2, 3));
+  const quaternion<float> z90 = quaternion<float>::wxyz(1e38F, 0, 0, 1e38F);
+  const Eigen::Vector3f big = rotate(z90, Eigen::Vector3f(3.4e38F, 0, 1e-45F));
+  CHECK(big.allFinite());
+  CHECK(big.y() == Approx(3.4e38F));
+  CHECK(rotate(z90, Eigen::Vector3f(1e-45F, 0, 0)).y() == 1e-45F);
 }
