@@ -135,9 +135,9 @@ struct batch_ops {
   /// @return non-zero if some element is outside the kernel's range (|q|^2 outside
   /// [norm_floor, norm_ceiling], |v|^2 above norm_ceiling or tiny but non-zero, NaN, inf)
   std::size_t (*rotate_each)(const T* q, const T* v, std::size_t n, T* out) noexcept;
-  /// True where the matrix records are (de)interleaved in registers; false means the
-  /// compiler's own vectorisation of the scalar loop is faster for quat -> matrix, and
-  /// simd_level::automatic runs that loop.
+  /// True where the matrix records are (de)interleaved in registers (AVX2, AVX-512); false
+  /// (SSE2) means the compiler's own vectorisation of the scalar loop is faster for quat ->
+  /// matrix, and simd_level::automatic runs that loop.
   bool fast_matrix;
 };
 

@@ -128,45 +128,9 @@ struct aos {
 };
 
 #if XSIMD_WITH_AVX2
-/// AVX2 shuffle networks: register `o` of the destination takes lane l from register src[l]
-/// lane idx[l] of the source (float granularity: a double is two floats), built from one
-/// cross-lane permute per source register and blends.
-template <std::size_t NSrc>
-struct avx2_net {
-  std::array<std::array<std::int32_t, 8>, NSrc> idx{};   // permute of each source
-  std::array<std::array<std::int32_t, 8>, NSrc> take{};  // blend mask: -1 where it is taken
-};
-
-/// Network for one destination register `o` of a transpose between `Recs` records of `C`
-/// scalars of `Sz` bytes: SoA -> AoS (to_aos) or AoS -> SoA.
-template <std::size_t C, std::size_t Sz, bool ToAos>
-[[nodiscard]] constexpr avx2_net<C> avx2_transpose_net(std::size_t o) noexcept {
-  constexpr std::size_t W = 32 / Sz;  // scalars per register
-  constexpr std::size_t F = Sz / 4;   // floats per scalar
-  avx2_net<C> n{};
-  for (std::size_t l = 0; l < W; ++l) {
-    std::size_t sreg = 0;
-    std::size_t slane = 0;
-    if constexpr (ToAos) {
-      const std::size_t p = o * W + l;  // flat AoS position
-      sreg = p % C;                     // component register
-      slane = p / C;                    // record
-    } else {
-      const std::size_t p = C * l + o;  // record l, component o
-      sreg = p / W;
-      slane = p % W;
-    }
-    for (std::size_t f = 0; f < F; ++f) {
-      n.idx[sreg][l * F + f] = static_cast<std::int32_t>(slane * F + f);
-      n.take[sreg][l * F + f] = -1;
-    }
-  }
-  return n;
-}
-
 template <class T, class A>
 struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
-  static constexpr bool fast = false;  // 9-scalar records: no in-register matrix transposes
+  static constexpr bool fast = true;  // 9-scalar records too: two 4 x 4 transposes (load9)
   static constexpr bool can_stream = false;
   static void fence(bool) noexcept {}
   template <std::size_t Bytes>
@@ -194,33 +158,6 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
   QUATREGION_BATCH_ALWAYS_INLINE static void st(T* p, __m256 v) noexcept {
     _mm256_storeu_ps(reinterpret_cast<float*>(p), v);
   }
-  /// Destination register `o` of a C-register network.
-  template <std::size_t C, bool ToAos, std::size_t O>
-  QUATREGION_BATCH_ALWAYS_INLINE static __m256 net(const __m256 (&in)[C]) noexcept {
-    static constexpr avx2_net<C> n = avx2_transpose_net<C, sizeof(T), ToAos>(O);
-    __m256 r = _mm256_setzero_ps();
-    for (std::size_t k = 0; k < C; ++k) {
-      bool used = false;
-      for (std::size_t l = 0; l < 8; ++l) {
-        used = used || n.take[k][l] != 0;
-      }
-      if (!used) {
-        continue;
-      }
-      const __m256 pk = _mm256_permutevar8x32_ps(
-          in[k], _mm256_loadu_si256(reinterpret_cast<const __m256i*>(n.idx[k].data())));
-      r = _mm256_blendv_ps(r, pk,
-                           _mm256_castsi256_ps(_mm256_loadu_si256(
-                               reinterpret_cast<const __m256i*>(n.take[k].data()))));
-    }
-    return r;
-  }
-  template <std::size_t C, bool ToAos, std::size_t... O>
-  QUATREGION_BATCH_ALWAYS_INLINE static void run(const __m256 (&in)[C], __m256 (&out)[C],
-                                                 std::index_sequence<O...>) noexcept {
-    ((out[O] = net<C, ToAos, O>(in)), ...);
-  }
-
   /// 4 x 4 transpose of doubles (or two 4 x 4 transposes of floats, one per 128-bit lane).
   QUATREGION_BATCH_ALWAYS_INLINE static void transpose4(__m256 (&r)[4]) noexcept {
     if constexpr (sizeof(T) == 8) {
@@ -274,29 +211,122 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       }
     }
   }
+  /// W records of 3 scalars -> 3 registers. In-lane shuffles and blends, plus one (double)
+  /// or three (float) cross-lane permutes, instead of a permute-and-blend network per
+  /// register: 6 (double) or 8 (float) shuffles for W records.
   QUATREGION_BATCH_ALWAYS_INLINE static void load3(const T* src, V (&out)[3]) noexcept {
-    const __m256 in[3] = {ld(src), ld(src + W), ld(src + 2 * W)};
-    __m256 r[3];
-    run<3, false>(in, r, std::make_index_sequence<3>{});
-    for (std::size_t k = 0; k < 3; ++k) {
-      out[k] = t(r[k]);
+    if constexpr (sizeof(T) == 8) {
+      // a = [x0 y0 | z0 x1], b = [y1 z1 | x2 y2], c = [z2 x3 | y3 z3]
+      const __m256d a = _mm256_loadu_pd(src), b = _mm256_loadu_pd(src + 4),
+                    c = _mm256_loadu_pd(src + 8);
+      const __m256d p = _mm256_blend_pd(a, b, 0b1100);       // x0 y0 | x2 y2
+      const __m256d q = _mm256_permute2f128_pd(a, c, 0x21);  // z0 x1 | z2 x3
+      const __m256d r = _mm256_blend_pd(b, c, 0b1100);       // y1 z1 | y3 z3
+      out[0] = V(_mm256_shuffle_pd(p, q, 0b1010));
+      out[1] = V(_mm256_shuffle_pd(p, r, 0b0101));
+      out[2] = V(_mm256_shuffle_pd(q, r, 0b1010));
+    } else {
+      // Records 0..3 to the low halves, 4..7 to the high halves; then per 128-bit lane the
+      // SSE deinterleave of four 3-float records.
+      const __m256 a = ld(src), b = ld(src + 8), c = ld(src + 16);
+      const __m256 m0 = _mm256_permute2f128_ps(a, b, 0x30);                  // x0 y0 z0 x1 | x4 ..
+      const __m256 m1 = _mm256_permute2f128_ps(a, c, 0x21);                  // y1 z1 x2 y2 | y5 ..
+      const __m256 m2 = _mm256_permute2f128_ps(b, c, 0x30);                  // z2 x3 y3 z3 | z6 ..
+      const __m256 xy = _mm256_shuffle_ps(m1, m2, _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
+      const __m256 yz = _mm256_shuffle_ps(m0, m1, _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
+      out[0] = V(_mm256_shuffle_ps(m0, xy, _MM_SHUFFLE(2, 0, 3, 0)));
+      out[1] = V(_mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)));
+      out[2] = V(_mm256_shuffle_ps(yz, m2, _MM_SHUFFLE(3, 0, 3, 1)));
     }
   }
+  /// The inverse of load3.
   template <bool Stream = false>
   QUATREGION_BATCH_ALWAYS_INLINE static void store3(const V (&in)[3], T* dst) noexcept {
-    const __m256 c[3] = {f(in[0]), f(in[1]), f(in[2])};
-    __m256 r[3];
-    run<3, true>(c, r, std::make_index_sequence<3>{});
-    for (std::size_t k = 0; k < 3; ++k) {
-      st(dst + k * W, r[k]);
+    if constexpr (sizeof(T) == 8) {
+      const __m256d x = in[0], y = in[1], z = in[2];
+      const __m256d p = _mm256_unpacklo_pd(x, y);         // x0 y0 | x2 y2
+      const __m256d q = _mm256_shuffle_pd(z, x, 0b1010);  // z0 x1 | z2 x3
+      const __m256d r = _mm256_unpackhi_pd(y, z);         // y1 z1 | y3 z3
+      _mm256_storeu_pd(dst, _mm256_permute2f128_pd(p, q, 0x20));
+      _mm256_storeu_pd(dst + 4, _mm256_blend_pd(r, p, 0b1100));
+      _mm256_storeu_pd(dst + 8, _mm256_permute2f128_pd(q, r, 0x31));
+    } else {
+      const __m256 x = in[0], y = in[1], z = in[2];
+      const __m256 a = _mm256_unpacklo_ps(x, y);                           // x0 y0 x1 y1
+      const __m256 b = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(1, 1, 0, 0));   // z0 z0 x1 x1
+      const __m256 c = _mm256_shuffle_ps(y, z, _MM_SHUFFLE(1, 1, 1, 1));   // y1 y1 z1 z1
+      const __m256 d = _mm256_unpackhi_ps(x, y);                           // x2 y2 x3 y3
+      const __m256 e = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(3, 3, 2, 2));   // z2 z2 x3 x3
+      const __m256 g = _mm256_unpackhi_ps(y, z);                           // y2 z2 y3 z3
+      const __m256 m0 = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 1, 0));  // x0 y0 z0 x1
+      const __m256 m1 = _mm256_shuffle_ps(c, d, _MM_SHUFFLE(1, 0, 2, 0));  // y1 z1 x2 y2
+      const __m256 m2 = _mm256_shuffle_ps(e, g, _MM_SHUFFLE(3, 2, 2, 0));  // z2 x3 y3 z3
+      st(dst, _mm256_permute2f128_ps(m0, m1, 0x20));
+      st(dst + 8, _mm256_permute2f128_ps(m2, m0, 0x30));
+      st(dst + 16, _mm256_permute2f128_ps(m1, m2, 0x31));
     }
   }
+  /// W records of 9 scalars (column-major matrices) -> 9 registers. Scalars 0..7 of each
+  /// record by unaligned loads and 4 x 4 transposes; the ninth by scalar loads (a gather is
+  /// slower than four or eight loads on the AVX2 machines measured). No load leaves the W
+  /// records.
   QUATREGION_BATCH_ALWAYS_INLINE static void load9(const T* src, V (&out)[9]) noexcept {
-    load_aos<T, A, 9>(src, W, {T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0), T(0)}, out);
+    __m256 r[4];
+    __m256 s[4];
+    if constexpr (sizeof(T) == 8) {
+      // r[l]: record l's scalars 0..3, s[l]: its scalars 4..7.
+      for (std::size_t l = 0; l < 4; ++l) {
+        r[l] = ld(src + 9 * l);
+        s[l] = ld(src + 9 * l + 4);
+      }
+      out[8] = V(_mm256_set_pd(src[35], src[26], src[17], src[8]));
+    } else {
+      // Register k of r: record k's scalars 0..3 (low half) and record k + 4's (high half),
+      // the layout transpose4 reads; s alike for scalars 4..7.
+      for (std::size_t k = 0; k < 4; ++k) {
+        const __m256 a = ld(src + 9 * k);
+        const __m256 b = ld(src + 9 * (k + 4));
+        r[k] = _mm256_permute2f128_ps(a, b, 0x20);
+        s[k] = _mm256_permute2f128_ps(a, b, 0x31);
+      }
+      out[8] =
+          V(_mm256_set_ps(src[71], src[62], src[53], src[44], src[35], src[26], src[17], src[8]));
+    }
+    transpose4(r);
+    transpose4(s);
+    for (std::size_t k = 0; k < 4; ++k) {
+      out[k] = t(r[k]);
+      out[4 + k] = t(s[k]);
+    }
   }
+  /// The inverse of load9 (never streamed): the two 4 x 4 transposes back, unaligned stores
+  /// of scalars 0..7 of each record, the ninth scalar of each record stored on its own. No
+  /// store leaves the W records. (For double, pairs of components by in-lane unpacks and
+  /// 128-bit stores, with no cross-lane shuffle, measured no faster on AMD Zen 3: quat ->
+  /// matrix f64 is bound by the L2 traffic of its 104 bytes per element there, as Eigen is.)
   template <bool Stream = false>
   QUATREGION_BATCH_ALWAYS_INLINE static void store9(const V (&in)[9], T* dst) noexcept {
-    store_aos<T, A, 9>(in, W, dst);
+    static_assert(!Stream, "store9 is never streamed");
+    __m256 r[4] = {f(in[0]), f(in[1]), f(in[2]), f(in[3])};
+    __m256 s[4] = {f(in[4]), f(in[5]), f(in[6]), f(in[7])};
+    transpose4(r);
+    transpose4(s);
+    alignas(32) T ninth[W];
+    st(ninth, f(in[8]));
+    if constexpr (sizeof(T) == 8) {
+      for (std::size_t l = 0; l < 4; ++l) {
+        st(dst + 9 * l, r[l]);
+        st(dst + 9 * l + 4, s[l]);
+      }
+    } else {
+      for (std::size_t k = 0; k < 4; ++k) {
+        st(dst + 9 * k, _mm256_permute2f128_ps(r[k], s[k], 0x20));
+        st(dst + 9 * (k + 4), _mm256_permute2f128_ps(r[k], s[k], 0x31));
+      }
+    }
+    for (std::size_t l = 0; l < W; ++l) {
+      dst[9 * l + 8] = ninth[l];
+    }
   }
   /// Status bytes from the two masks' sign bits (regular 0, near_singular 1, singular 2).
   QUATREGION_BATCH_ALWAYS_INLINE static void status(const mask<T, A>& singular,
