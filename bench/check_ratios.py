@@ -17,6 +17,11 @@ A ratio fails when it falls below baseline * (1 - band), with one band per N (th
 "bands": cache-resident N = 4096 rows are steadier than DRAM-sized ones). The bands are the
 noise of a ratio on the 2-core development machine, measured with --spread over repeated CI
 runs (docs/benchmarks.md); absolute times vary 10-30 % between runs there, the ratios less.
+Baselines are kept per batch SIMD level (the run's `quatregion_simd_level` context: avx512,
+avx2, ...): which ratios a kernel reaches depends on the instruction set far more than on the
+noise (an AVX2 quat -> Euler is ~8x Eigen where AVX-512 is ~12x), so a run is compared with
+the baseline recorded on its own level; --write replaces that level's entry only. A level with
+no baseline is reported and not gated (exit 0), with the command that records one.
 Prints the table (baseline beside current) and exits 1 on a regression, 2 on bad input.
 """
 import argparse
@@ -67,6 +72,18 @@ def load_times(path):
     return rows, data.get("context", {})
 
 
+def cpu_of(ctx):
+    """The CPU model of the machine that made the run (Linux), else the host name."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return ctx.get("host_name", "?")
+
+
 def ratios(rows):
     out = {}
     for key, r in rows.items():
@@ -102,33 +119,53 @@ def main():
         print(f"\nlargest fall of a ratio from its median over {len(runs)} runs: {100 * worst:.1f} %")
         return 0
     current = {k: statistics.median([r[k] for r in runs if k in r]) for k in runs[0]}
+    _, ctx = load_times(args.runs[0])
+    level = ctx.get("quatregion_simd_level", "unknown")
     if args.write:
-        _, ctx = load_times(args.runs[0])
+        try:
+            with open(args.write) as f:
+                doc = json.load(f)
+        except (OSError, ValueError):
+            doc = {}
         bands = DEFAULT_BANDS if args.band is None else {"default": args.band}
-        doc = {
-            "note": "same-run ratios of quatregion_bench (time of the first impl / time of the second); "
-                    "refresh on purpose with .ci/bench.sh BUILD_DIR --refresh",
-            "bands": bands,
-            "machine": f"{ctx.get('host_name', '?')}, {ctx.get('num_cpus', '?')} CPUs, load {ctx.get('load_avg', '?')}",
+        doc["note"] = ("same-run ratios of quatregion_bench (time of the first impl / time of the "
+                       "second), one baseline per batch SIMD level; refresh a level on purpose with "
+                       ".ci/bench.sh BUILD_DIR --refresh on a machine of that level")
+        doc["bands"] = bands
+        doc.setdefault("levels", {})[level] = {
+            "machine": f"{cpu_of(ctx)}, {ctx.get('num_cpus', '?')} CPUs, load {ctx.get('load_avg', '?')}, "
+                       f"{ctx.get('date', '?')}",
             "ratios": {k: round(v, 4) for k, v in sorted(current.items())},
         }
         with open(args.write, "w") as f:
             json.dump(doc, f, indent=1, sort_keys=False)
             f.write("\n")
-        print(f"wrote {len(current)} baseline ratios to {args.write} (bands {bands})")
+        print(f"wrote {len(current)} baseline ratios for SIMD level {level} to {args.write} "
+              f"(bands {bands}; other levels kept: {sorted(set(doc['levels']) - {level})})")
         return 0
 
     with open(args.baseline) as f:
-        base = json.load(f)
-    bands = {"default": args.band} if args.band is not None else base.get("bands", DEFAULT_BANDS)
+        doc = json.load(f)
+    bands = {"default": args.band} if args.band is not None else doc.get("bands", DEFAULT_BANDS)
+    base = doc.get("levels", {}).get(level)
+    if base is None:
+        print(f"check_ratios: no baseline for batch SIMD level {level!r} in {args.baseline} "
+              f"(it has: {', '.join(sorted(doc.get('levels', {}))) or 'none'}); this run is not gated.")
+        print("| row | ratio | current |\n|---|---|---:|")
+        for k in sorted(current):
+            key, label = k.rsplit(" ", 1)
+            print(f"| {key} | {label} | {current[k]:.3f} |")
+        print("Record this level's baseline on purpose with: .ci/bench.sh BUILD_DIR --refresh")
+        return 0
 
     def band_of(key):
         return float(bands.get(key.rsplit("/", 1)[1], bands.get("default", 0.35)))
 
     failed = []
     missing = []
-    print(f"Ratios (how many times faster the second impl is), baseline {args.baseline}; a row fails "
-          f"below baseline x (1 - band), noise bands by N: {bands}\n")
+    print(f"Ratios (how many times faster the second impl is), baseline {args.baseline}, SIMD level "
+          f"{level} (recorded on {base.get('machine', '?')}); a row fails below baseline x (1 - band), "
+          f"noise bands by N: {bands}\n")
     print("| row | ratio | baseline | current | current/baseline | band | |")
     print("|---|---|---:|---:|---:|---:|---|")
     for k, b in sorted(base["ratios"].items()):
@@ -149,7 +186,8 @@ def main():
         print(f"check_ratios: {len(failed)} ratio(s) fell by more than their band, "
               f"{len(missing)} missing from the run.")
         print("If the change is intended (a deliberate trade, a new baseline machine), refresh the "
-              "baseline on purpose:\n  .ci/bench.sh BUILD_DIR --refresh   (then commit bench/baseline_ratios.json)")
+              f"baseline of level {level} on purpose:\n  .ci/bench.sh BUILD_DIR --refresh   (then commit "
+              "bench/baseline_ratios.json)")
         return 1
     print(f"check_ratios: all {len(base['ratios'])} ratios within the band. "
           "Refresh on purpose with: .ci/bench.sh BUILD_DIR --refresh")
