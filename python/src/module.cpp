@@ -17,8 +17,8 @@
 //    so matrix -> quaternion conjugates each L2-resident block of results in place (keeping
 //    the w >= 0 canonical form).
 // Large spans of the batch API's calls (and of matrix2quat's blocks) are split over the batch
-// thread pool (batch/threads.hpp: QUATREGION_NUM_THREADS, else every core); this file's own
-// memory-bound passes (quat2matrix, reorder, normalise) run serially (measured: no gain).
+// thread pool (batch/threads.hpp: QUATREGION_NUM_THREADS, else every core), and so are this
+// file's own memory-bound passes (quat2matrix, reorder, normalise): see quat2matrix.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/array.h>
@@ -346,18 +346,23 @@ void quat2matrix(cin<T> q, bool scalar_first, cout2<T> out) {
   // right after the kernel has zeroed its fresh pages, so the lines are still in cache
   // (measured on the benchmark machine: movnti stores were 1.3x slower, fresh or reused
   // output); the batch kernel's column-major to_matrix plus a transposing pass was no faster
-  // than this loop. Serial: a second thread gained nothing (memory-bound), and two threads
-  // faulting in the same fresh pages were up to 10x slower on the loaded benchmark machine.
-  for (std::size_t i = 0; i < n; ++i) {
-    const T* p = in + 4 * i;
-    quat_to_rowmajor(qr::quaternion<T>::wxyz(p[w0], p[x0], p[x0 + 1], p[x0 + 2]), o + 9 * i);
-  }
+  // than this loop. Threaded for large spans (batch_parallel): much of the time of a fresh
+  // output is the kernel zeroing its pages at the first write, and two threads fault in
+  // disjoint halves in parallel (numpy madvises large arrays for huge pages). On the quiet
+  // benchmark machine a fresh 10^6-matrix output went from 15.6 ms serial to 12.3 ms; when
+  // the second core is busy, the pool's caller takes the half that no worker has claimed.
+  const serial_if_small serial(n);
+  qr::detail::batch_parallel(n, [&](std::size_t b, std::size_t e) noexcept {
+    for (std::size_t i = b; i < e; ++i) {
+      const T* p = in + 4 * i;
+      quat_to_rowmajor(qr::quaternion<T>::wxyz(p[w0], p[x0], p[x0 + 1], p[x0 + 2]), o + 9 * i);
+    }
+  });
 }
 
 /// Reorders quaternion records: (w, x, y, z) -> (x, y, z, w) (`to_scalar_last`) or back.
 /// One loop per direction with constant positions (the compiler vectorises the shuffle).
-/// Serial: a pure copy into fresh memory gains nothing from a second thread here, and two
-/// threads faulting in the same new pages measured up to 10x slower on the loaded machine.
+/// Threaded for large spans, like quat2matrix (see there).
 template <class T>
 void reorder_quat(cin<T> q, bool to_scalar_last, cout2<T> out) {
   const std::size_t n = q.shape(0);
@@ -367,8 +372,8 @@ void reorder_quat(cin<T> q, bool to_scalar_last, cout2<T> out) {
   const T* in = q.data();
   T* o = out.data();
   nb::gil_scoped_release release;
-  {
-    const std::size_t b = 0, e = n;
+  const serial_if_small serial(n);
+  qr::detail::batch_parallel(n, [&](std::size_t b, std::size_t e) noexcept {
     const T* __restrict src = in;
     T* __restrict dst = o;
     if (to_scalar_last) {
@@ -386,7 +391,7 @@ void reorder_quat(cin<T> q, bool to_scalar_last, cout2<T> out) {
         dst[4 * i + 3] = src[4 * i + 2];
       }
     }
-  }
+  });
 }
 
 template <class T>
@@ -638,7 +643,8 @@ std::size_t normalize_quat(cin<T> q, bool from_scalar_last, cout2<T> out) {
   T* o = out.data();
   std::atomic<std::size_t> bad{0};
   nb::gil_scoped_release release;
-  // Serial (see reorder_quat): one vectorised pass, memory-bound.
+  // One vectorised pass, memory-bound; threaded like quat2matrix.
+  const serial_if_small serial(n);
   const auto run = [&](std::size_t b, std::size_t e) noexcept {
     std::size_t abnormal = 0;
     if constexpr (sizeof(T) == 8) {
@@ -659,8 +665,7 @@ std::size_t normalize_quat(cin<T> q, bool from_scalar_last, cout2<T> out) {
     }
     bad.fetch_add(local_bad, std::memory_order_relaxed);
   };
-  run(0, n);
-
+  qr::detail::batch_parallel(n, run);
   return bad.load();
 }
 

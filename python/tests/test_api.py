@@ -447,3 +447,10 @@ def test_large_arrays_threaded_both_layouts():
     assert np.array_equal(back, serial(qr.matrix2quat, m))
     assert np.array_equal(qr.matrix2quat(m, scalar_first=False), np.roll(back, -1, axis=1))
     assert np.max(np.abs(back - SR.from_matrix(m).as_quat(canonical=True, scalar_first=True))) < 1e-14
+    # Rotation's layout passes (from_quat's normalisation, as_quat's reordering) and
+    # as_matrix are threaded too: equal to chunked calls bit for bit.
+    rot = qr.Rotation.from_quat(ql[ok])
+    assert np.array_equal(rot.as_quat(), serial(lambda x: qr.Rotation.from_quat(x).as_quat(), ql[ok]))
+    assert np.array_equal(rot.as_matrix(),
+                          serial(lambda x: qr.Rotation.from_quat(x).as_matrix(), ql[ok]))
+    assert np.array_equal(rot.as_quat(scalar_first=True), rot.as_quat()[:, [3, 0, 1, 2]])
