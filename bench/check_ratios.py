@@ -31,6 +31,8 @@ import statistics
 import sys
 from collections import defaultdict
 
+from make_table import cpu_model  # bench/ is the script's own folder, first on sys.path
+
 NAME = re.compile(r"^BM_(?P<conv>[a-z0-9_]+?)/(?P<impl>[a-z_0-9]+)/(?P<type>f32|f64)(?:/(?P<seq>[A-Za-z]{3}))?/(?P<n>\d+)(?:/real_time)?$")
 
 # (numerator impl, denominator impl, label): ratio = time(numerator) / time(denominator).
@@ -73,15 +75,8 @@ def load_times(path):
 
 
 def cpu_of(ctx):
-    """The CPU model of the machine that made the run (Linux), else the host name."""
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return ctx.get("host_name", "?")
+    """The CPU model of the machine that made the run (make_table's reading), else the host name."""
+    return cpu_model() or ctx.get("host_name", "?")
 
 
 def ratios(rows):
