@@ -392,12 +392,14 @@ template <real_scalar T>
 [[nodiscard]] QUATREGION_FORCE_INLINE inline vector3<T> rotate(
     const quaternion<T>& q_in, const std::type_identity_t<vector3<T>>& v_in) noexcept {
   if constexpr (std::is_same_v<T, float>) {
-    // float: the same formula in double, which needs no rescale at all. Every finite float
-    // has |x| in [2^-149, 2^128), so no product of three of them (|q|^2 |v| and u x (u x v)
-    // are the largest and smallest: 2^-447 .. 2^384) leaves the normal doubles, and the one
-    // rounding to float at the end is the only one that a float result can see (the double
-    // evaluation is ~2^-50 relative). Branch-free and without the exponent arithmetic, a
-    // caller's loop vectorises (when q is loop-invariant, s is hoisted out of it).
+    // float: the same formula in double, which needs no rescale at all. Every finite
+    // non-zero float has |x| in [2^-149, 2^128), so |q|^2 is in [2^-298, 2^258], s in
+    // [2^-257, 2^299], |t| <= 2 |v| / |q| <= 2^278, and every non-zero intermediate stays
+    // between about 2^-710 and 2^280: inside the normal doubles. The one rounding to float at
+    // the end is then the only one a float result can see (the double evaluation is ~2^-50
+    // relative); a rotated component beyond FLT_MAX becomes inf, as it must. Branch-free and
+    // without the exponent arithmetic, a caller's loop vectorises (when q is loop-invariant,
+    // s is hoisted out of it).
     const double w = q_in.w, x = q_in.x, y = q_in.y, z = q_in.z;
     const double vx = v_in.x(), vy = v_in.y(), vz = v_in.z();
     const double s = 2.0 / (w * w + x * x + y * y + z * z);

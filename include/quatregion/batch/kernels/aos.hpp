@@ -302,8 +302,8 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
   /// The inverse of load9 (never streamed): the two 4 x 4 transposes back, unaligned stores
   /// of scalars 0..7 of each record, the ninth scalar of each record stored on its own. No
   /// store leaves the W records. (For double, pairs of components by in-lane unpacks and
-  /// 128-bit stores, with no cross-lane shuffle, measured no faster on AMD Zen 3: quat ->
-  /// matrix f64 is bound by the L2 traffic of its 104 bytes per element there, as Eigen is.)
+  /// 128-bit stores, with no cross-lane shuffle, measured no faster on AMD Zen 3, where quat
+  /// -> matrix f64 runs at ~9 cycles per element either way, as Eigen's loop does.)
   template <bool Stream = false>
   QUATREGION_BATCH_ALWAYS_INLINE static void store9(const V (&in)[9], T* dst) noexcept {
     static_assert(!Stream, "store9 is never streamed");
