@@ -400,8 +400,10 @@ template <real_scalar T>
     // relative); a rotated component beyond FLT_MAX becomes inf, as it must. Branch-free and
     // without the exponent arithmetic, a caller's loop vectorises (when q is loop-invariant,
     // s is hoisted out of it).
-    const double w = q_in.w, x = q_in.x, y = q_in.y, z = q_in.z;
-    const double vx = v_in.x(), vy = v_in.y(), vz = v_in.z();
+    const double w = static_cast<double>(q_in.w), x = static_cast<double>(q_in.x),
+                 y = static_cast<double>(q_in.y), z = static_cast<double>(q_in.z);
+    const double vx = static_cast<double>(v_in.x()), vy = static_cast<double>(v_in.y()),
+                 vz = static_cast<double>(v_in.z());
     const double s = 2.0 / (w * w + x * x + y * y + z * z);
     const double tx = s * (y * vz - z * vy);
     const double ty = s * (z * vx - x * vz);

@@ -272,13 +272,15 @@ TEST_CASE("scaling: float rotate is exact-scaled over the whole float range", "[
     const float qs = static_cast<float>(std::exp2(exponent(g)));
     const quaternion<float> u = test::random_unit_quaternion<float>(g);
     const quaternion<float> q = quaternion<float>::wxyz(u.w * qs, u.x * qs, u.y * qs, u.z * qs);
-    if (squared_norm(quaternion<double>::wxyz(q.w, q.x, q.y, q.z)) == 0.0) {
+    const quaternion<double> qd =
+        quaternion<double>::wxyz(static_cast<double>(q.w), static_cast<double>(q.x),
+                                 static_cast<double>(q.y), static_cast<double>(q.z));
+    if (squared_norm(qd) == 0.0) {
       continue;  // the product underflowed to zero: not a rotation
     }
     const Eigen::Vector3f v(some(), i % 3 == 0 ? 0.0F : some(), some());
     const Eigen::Vector3f r = rotate(q, v);
-    const Eigen::Vector3d rd =
-        rotate(quaternion<double>::wxyz(q.w, q.x, q.y, q.z), v.cast<double>());
+    const Eigen::Vector3d rd = rotate(qd, v.cast<double>());
     INFO("q " << q.w << ' ' << q.x << ' ' << q.y << ' ' << q.z << " v " << v.transpose());
     bool overflows = false;
     for (int k = 0; k < 3; ++k) {
