@@ -97,7 +97,9 @@ def main():
     ap.add_argument("--spread", action="store_true", help="print each ratio's spread over the runs")
     args = ap.parse_args()
 
-    runs = [ratios(load_times(p)[0]) for p in args.runs]
+    loaded = [load_times(p) for p in args.runs]
+    runs = [ratios(rows) for rows, _ in loaded]
+    ctx = loaded[0][1]  # the machine and SIMD level of the first run
     if not runs[0]:
         print("check_ratios: no ratio rows in the run", file=sys.stderr)
         return 2
@@ -114,7 +116,6 @@ def main():
         print(f"\nlargest fall of a ratio from its median over {len(runs)} runs: {100 * worst:.1f} %")
         return 0
     current = {k: statistics.median([r[k] for r in runs if k in r]) for k in runs[0]}
-    _, ctx = load_times(args.runs[0])
     level = ctx.get("quatregion_simd_level", "unknown")
     if args.write:
         try:
