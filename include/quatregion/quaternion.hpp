@@ -384,8 +384,8 @@ template <real_scalar T>
 
 /// Active rotation of v by q: q v q^-1 (Eq. 19 made norm-invariant). For unit q this equals
 /// the sandwich q v q* and the matrix product R(q) v of Eq. 30. Any finite non-zero scale of
-/// q works (q is rescaled exactly first), and v is rescaled too, so the result overflows only
-/// when the rotated vector itself does.
+/// q works (q is rescaled exactly first, and v too; float evaluates in double instead, where
+/// no rescale is needed), so the result overflows only when the rotated vector itself does.
 /// @pre q is non-zero and finite.
 /// T comes from q alone, so any Eigen 3-vector expression converts (`rotate(q, V.col(i))`).
 template <real_scalar T>
@@ -411,38 +411,39 @@ template <real_scalar T>
     return vector3<T>(static_cast<float>(vx + w * tx + (y * tz - z * ty)),
                       static_cast<float>(vy + w * ty + (z * tx - x * tz)),
                       static_cast<float>(vz + w * tz + (x * ty - y * tx)));
+  } else {
+    // v' = v + 2w (u x v) + 2 u x (u x v), divided through by |q|^2 for non-unit q. Spelled
+    // out per component (the same operations in the same order as the vector expression).
+    // The exact rescales of q and v (detail::rescaled: 2^-e from the largest component when the
+    // squares leave the safe range, e = 0 otherwise) are written branch-free here: exponents
+    // from the bits and power-of-two factors (ldexp_factors, the results of std::ldexp), so in
+    // the well-scaled case every factor is 1 and a loop of rotate() vectorises
+    // (docs/benchmarks.md); 1e-310 or 1e308 inputs get the same bits as before.
+    const auto amax = [](T a, T b) { return a > b ? a : b; };
+    const T qm = amax(amax(std::fabs(q_in.w), std::fabs(q_in.x)),
+                      amax(std::fabs(q_in.y), std::fabs(q_in.z)));
+    const int eq =
+        detail::squares_in_safe_range(squared_norm(q_in)) ? 0 : detail::unit_exponent_bits(qm);
+    const detail::pow2_factors<T> fq = detail::ldexp_factors<T>(-eq);
+    const quaternion<T> q = quaternion<T>::wxyz(q_in.w * fq.a * fq.b, q_in.x * fq.a * fq.b,
+                                                q_in.y * fq.a * fq.b, q_in.z * fq.a * fq.b);
+    const T vx0 = v_in.x(), vy0 = v_in.y(), vz0 = v_in.z();
+    const T vm = amax(amax(std::fabs(vx0), std::fabs(vy0)), std::fabs(vz0));
+    const int ev = detail::squares_in_safe_range(vx0 * vx0 + vy0 * vy0 + vz0 * vz0)
+                       ? 0
+                       : detail::unit_exponent_bits(vm);
+    const detail::pow2_factors<T> fv = detail::ldexp_factors<T>(-ev);
+    const T vx = vx0 * fv.a * fv.b, vy = vy0 * fv.a * fv.b, vz = vz0 * fv.a * fv.b;
+    const T n2 = squared_norm(q);
+    const T s = T(2) / n2;
+    const T tx = s * (q.y * vz - q.z * vy);
+    const T ty = s * (q.z * vx - q.x * vz);
+    const T tz = s * (q.x * vy - q.y * vx);
+    const detail::pow2_factors<T> back = detail::ldexp_factors<T>(ev);
+    return vector3<T>((vx + q.w * tx + (q.y * tz - q.z * ty)) * back.a * back.b,
+                      (vy + q.w * ty + (q.z * tx - q.x * tz)) * back.a * back.b,
+                      (vz + q.w * tz + (q.x * ty - q.y * tx)) * back.a * back.b);
   }
-  // v' = v + 2w (u x v) + 2 u x (u x v), divided through by |q|^2 for non-unit q. Spelled
-  // out per component (the same operations in the same order as the vector expression).
-  // The exact rescales of q and v (detail::rescaled: 2^-e from the largest component when the
-  // squares leave the safe range, e = 0 otherwise) are written branch-free here: exponents
-  // from the bits and power-of-two factors (ldexp_factors, the results of std::ldexp), so in
-  // the well-scaled case every factor is 1 and a loop of rotate() vectorises
-  // (docs/benchmarks.md); 1e-310 or 1e308 inputs get the same bits as before.
-  const auto amax = [](T a, T b) { return a > b ? a : b; };
-  const T qm =
-      amax(amax(std::fabs(q_in.w), std::fabs(q_in.x)), amax(std::fabs(q_in.y), std::fabs(q_in.z)));
-  const int eq =
-      detail::squares_in_safe_range(squared_norm(q_in)) ? 0 : detail::unit_exponent_bits(qm);
-  const detail::pow2_factors<T> fq = detail::ldexp_factors<T>(-eq);
-  const quaternion<T> q = quaternion<T>::wxyz(q_in.w * fq.a * fq.b, q_in.x * fq.a * fq.b,
-                                              q_in.y * fq.a * fq.b, q_in.z * fq.a * fq.b);
-  const T vx0 = v_in.x(), vy0 = v_in.y(), vz0 = v_in.z();
-  const T vm = amax(amax(std::fabs(vx0), std::fabs(vy0)), std::fabs(vz0));
-  const int ev = detail::squares_in_safe_range(vx0 * vx0 + vy0 * vy0 + vz0 * vz0)
-                     ? 0
-                     : detail::unit_exponent_bits(vm);
-  const detail::pow2_factors<T> fv = detail::ldexp_factors<T>(-ev);
-  const T vx = vx0 * fv.a * fv.b, vy = vy0 * fv.a * fv.b, vz = vz0 * fv.a * fv.b;
-  const T n2 = squared_norm(q);
-  const T s = T(2) / n2;
-  const T tx = s * (q.y * vz - q.z * vy);
-  const T ty = s * (q.z * vx - q.x * vz);
-  const T tz = s * (q.x * vy - q.y * vx);
-  const detail::pow2_factors<T> back = detail::ldexp_factors<T>(ev);
-  return vector3<T>((vx + q.w * tx + (q.y * tz - q.z * ty)) * back.a * back.b,
-                    (vy + q.w * ty + (q.z * tx - q.x * tz)) * back.a * back.b,
-                    (vz + q.w * tz + (q.x * ty - q.y * tx)) * back.a * back.b);
 }
 
 /// The literal sandwich Q t Q* (Eq. 19 with t as the pure quaternion of Eq. 13): the vector
