@@ -14,7 +14,8 @@ from __future__ import annotations
 import enum
 import math
 import os
-from typing import Any, NamedTuple, Optional, Sequence, Tuple, Union
+import warnings
+from typing import Any, Callable, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -45,6 +46,9 @@ __all__ = [
     "identify",
     "simulate",
     "simd_level",
+    "set_memory_pool_limit",
+    "release_memory",
+    "DEFAULT_POOL_BYTES",
     "DEFAULT_SINGULAR_THRESHOLD",
     "DEFAULT_NEAR_THRESHOLD",
     "SCIPY_SINGULAR_THRESHOLD",
@@ -118,17 +122,66 @@ class RegionResult(NamedTuple):
 
 
 _F64 = np.dtype(np.float64)
+_U8 = np.dtype(np.uint8)
 _F32 = np.dtype(np.float32)
 _SEQ_CACHE: dict = {}
 # Bound once for the per-call fast paths (attribute look-ups cost as much as the conversion).
 _ndarray = np.ndarray
-_array = np.array
-_float64 = np.float64
-_tuple_new = tuple.__new__
-_SHAPE4 = (4,)
-#: The status values as numpy scalars (immutable, so shared): np.uint8(k) costs ~0.2 us.
-_STATUS_SCALARS = tuple(np.uint8(k) for k in range(256))
+_quat2euler_record: Callable[..., Any] = _core.quat2euler_record  # returns an EulerResult, or None
+# The objects the compiled one-record paths build their results from: fresh float64 (3,) and
+# (4,) arrays (a bound copy of a template: no shape or dtype parsing per call), the status
+# values as numpy uint8 scalars (immutable, so shared; np.uint8(k) costs ~0.2 us) and the
+# result type.
+_core.init_one_record(np.zeros(3).copy, np.zeros(4).copy, tuple(np.uint8(k) for k in range(256)),
+                      np.float64, EulerResult)
 
+#: Outputs of at least this many bytes come from the compiled output pool (_empty).
+_POOL_MIN_BYTES = 1 << 20
+#: Default limit of the bytes the pool keeps cached (QUATREGION_POOL_BYTES overrides it).
+DEFAULT_POOL_BYTES = 256 << 20
+
+
+def _pool_limit_from_environment() -> int:
+    text = os.environ.get("QUATREGION_POOL_BYTES")
+    if text is None or text.strip() == "":
+        return DEFAULT_POOL_BYTES
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        warnings.warn(f"QUATREGION_POOL_BYTES={text!r} is not a byte count (an integer >= 0); "
+                      f"using the default, {DEFAULT_POOL_BYTES}", RuntimeWarning, stacklevel=2)
+        return DEFAULT_POOL_BYTES
+    return value
+
+
+_core.set_pool_limit(_pool_limit_from_environment())
+
+
+def _empty(shape: tuple, dtype: np.dtype = _F64) -> np.ndarray:
+    """``np.empty(shape, dtype)`` for the package's outputs: the large ones come from the
+    output pool (memory already mapped, so the conversion does not pay its page faults)."""
+    nbytes = dtype.itemsize
+    for d in shape:
+        nbytes *= d
+    if nbytes < _POOL_MIN_BYTES:
+        return np.empty(shape, dtype)
+    return _core.pooled_empty(shape, dtype.char)  # type: ignore[return-value]
+
+
+def set_memory_pool_limit(nbytes: int) -> None:
+    """Sets how many bytes of freed output arrays the package keeps mapped for reuse
+    (default 256 MiB, or ``QUATREGION_POOL_BYTES``); 0 turns the pool off and frees it."""
+    if isinstance(nbytes, bool) or not isinstance(nbytes, (int, np.integer)) or nbytes < 0:
+        raise ValueError(f"nbytes: expected an integer >= 0, got {nbytes!r}")
+    _core.set_pool_limit(int(nbytes))
+
+
+def release_memory() -> int:
+    """Frees the output memory the package keeps for reuse; returns the bytes freed. Arrays
+    still in use keep theirs."""
+    return _core.release_pool()
 
 def parse_sequence(seq: str) -> int:
     """Index (0..23) of an Euler convention spelled as the CLI spells it.
@@ -180,7 +233,7 @@ def _bool(v: Any, name: str) -> bool:
 
 def _out(out: Any, shape: tuple, dtype: np.dtype, name: str) -> np.ndarray:
     if out is None:
-        return np.empty(shape, dtype)
+        return _empty(shape, dtype)
     if type(out) is not np.ndarray:
         raise TypeError(f"{name}: expected a numpy array, got {type(out).__name__}")
     if out.dtype != dtype:
@@ -219,8 +272,8 @@ def _euler_outputs(out: Any, lead: tuple, dtype: np.dtype):
         distance = _out(out[2], lead, dtype, "out[2] (distance)")
     else:
         angles = _out(out, lead + (3,), dtype, "out")
-        status = np.empty(lead, np.uint8)
-        distance = np.empty(lead, dtype)
+        status = _empty(lead, _U8)
+        distance = _empty(lead, dtype)
     return angles, status, distance
 
 
@@ -243,16 +296,15 @@ def quat2euler(q: Any, seq: str, *, degrees: bool = False, scalar_first: bool = 
     angles array, or a tuple ``(angles, status, distance)``, filled in place.
     """
     if (type(q) is _ndarray and out is None and singular_threshold is None and near_threshold is None
-            and scipy_compatible is False and q.shape == _SHAPE4 and q.dtype is _F64):
-        # One float64 quaternion with the defaults: the per-call fast path (no array
-        # machinery; every check below done by identity, the common spellings only).
-        conv = _SEQ_CACHE.get(seq) if type(seq) is str else None
-        if conv is not None and (degrees is False or degrees is True) and (
-                scalar_first is True or scalar_first is False):
-            q0, q1, q2, q3 = q.tolist()
-            a, b, c, st, dist = _core.quat2euler_one(q0, q1, q2, q3, conv, scalar_first, degrees,
-                                                     DEFAULT_SINGULAR_THRESHOLD, DEFAULT_NEAR_THRESHOLD)
-            return _tuple_new(EulerResult, (_array((a, b, c)), _STATUS_SCALARS[st], _float64(dist)))
+            and scipy_compatible is False and type(seq) is str):
+        # One float64 quaternion with the defaults: the per-call fast path. The compiled call
+        # answers None for anything but a (4,) C-contiguous float64 array and bool flags.
+        conv = _SEQ_CACHE.get(seq)
+        if conv is not None:
+            r = _quat2euler_record(q, conv, scalar_first, degrees, DEFAULT_SINGULAR_THRESHOLD,
+                                   DEFAULT_NEAR_THRESHOLD, True)
+            if r is not None:
+                return r
     conv = parse_sequence(seq)
     deg = _bool(degrees, "degrees")
     sf = _bool(scalar_first, "scalar_first")
@@ -323,7 +375,7 @@ def matrix2quat(m: Any, *, scalar_first: bool = True, normalize: bool = False, o
     flat, lead = _flat(a, (3, 3), "m", "matrices")
     res = _out(out, lead + (4,), flat.dtype, "out")
     if _bool(normalize, "normalize"):
-        status = np.empty(flat.shape[0], np.uint8)
+        status = _empty((flat.shape[0],), _U8)
         _core.matrix2quat_normalized(flat, sf, res.reshape(-1, 4), status)
     else:
         _core.matrix2quat(flat, sf, res.reshape(-1, 4))
@@ -337,9 +389,9 @@ def validate_matrix(m: Any, *, tol: Optional[float] = None) -> MatrixReport:
     flat, lead = _flat(a, (3, 3), "m", "matrices")
     t = float(64 * np.finfo(flat.dtype).eps) if tol is None else float(tol)
     n = flat.shape[0]
-    status = np.empty(n, np.uint8)
-    orth = np.empty(n, flat.dtype)
-    det = np.empty(n, flat.dtype)
+    status = _empty((n,), _U8)
+    orth = _empty((n,), flat.dtype)
+    det = _empty((n,), flat.dtype)
     _core.validate_matrix(flat, t, status, orth, det)
     status, orth, det = status.reshape(lead), orth.reshape(lead), det.reshape(lead)
     if lead == ():

@@ -16,24 +16,24 @@ shape, so that the kernels read them in place (as_quat returns scipy's (x, y, z,
 
 from __future__ import annotations
 
-import math
 import re
 import warnings
-from typing import Any, Iterable, Iterator, Optional, Tuple, Union
+from typing import Any, Callable, Iterable, Iterator, Optional, Tuple, Union
 
 import numpy as np
 
 from . import _core
 from ._api import EulerResult, EulerStatus, SCIPY_SINGULAR_THRESHOLD, DEFAULT_NEAR_THRESHOLD, DEFAULT_SINGULAR_THRESHOLD, parse_sequence
+from ._api import _empty, _U8
 
 __all__ = ["Rotation"]
 
 # Bound once for the per-call fast paths.
 _ndarray = np.ndarray
-_array = np.array
-_sqrt = math.sqrt
-_F64 = np.dtype(np.float64)
-_SHAPE4 = (4,)
+# Typed for mypy (the stub says object): an array, or a result tuple; None for the general path.
+_normalize_record: Callable[..., Any] = _core.normalize_record
+_quat2euler_record: Callable[..., Any] = _core.quat2euler_record
+_new_rotation = object.__new__
 
 _GIMBAL_WARNING = ("Gimbal lock detected. Setting third angle to zero since it is not possible "
                    "to uniquely determine all angles.")
@@ -53,7 +53,7 @@ def _flat(a: np.ndarray, k: int) -> np.ndarray:
 def _normalized(q: np.ndarray, scalar_last: bool) -> np.ndarray:
     """Unit quaternions, scalar first; scalar_last input is reordered in the same pass."""
     flat = _flat(q, 4)
-    out = np.empty_like(flat)
+    out = _empty(flat.shape)
     if _core.normalize_quat(flat, scalar_last, out):
         if np.any(np.all(flat == 0.0, axis=1)):
             raise ValueError("Found zero norm quaternions in `quat`.")
@@ -152,16 +152,12 @@ class Rotation:
     __slots__ = ("_quat", "_single")
 
     def __init__(self, quat: Any, normalize: bool = True, copy: bool = True, scalar_first: bool = False):
-        if type(quat) is _ndarray and quat.shape == _SHAPE4 and quat.dtype is _F64 and normalize:
-            # One quaternion: the per-call fast path (no array machinery).
-            x, y, z, w = quat.tolist()
-            if scalar_first:
-                x, y, z, w = y, z, w, x
-            nrm = _sqrt(x * x + y * y + z * z + w * w)
-            if nrm == 0.0:
-                raise ValueError("Found zero norm quaternions in `quat`.")
-            if 1e-100 < nrm < 1e100:
-                self._quat = _array((w / nrm, x / nrm, y / nrm, z / nrm))
+        if type(quat) is _ndarray and normalize:
+            # One float64 quaternion: the per-call fast path (compiled; None for anything
+            # else, and for a zero or badly scaled norm, which the general path handles).
+            q1 = _normalize_record(quat, scalar_first)
+            if q1 is not None:
+                self._quat = q1
                 self._single = True
                 return
         q = _f64(quat, "quat")
@@ -171,7 +167,7 @@ class Rotation:
             q = _normalized(q, not scalar_first)
         elif not scalar_first:
             flat = _flat(q, 4)
-            out = np.empty_like(flat)
+            out = _empty(flat.shape)
             _core.reorder_quat(flat, False, out)  # a copy, scalar first
             q = out.reshape(q.shape)
         elif copy:
@@ -191,6 +187,13 @@ class Rotation:
     @staticmethod
     def from_quat(quat: Any, *, scalar_first: bool = False) -> "Rotation":
         """From quaternions (x, y, z, w) (``scalar_first=True``: (w, x, y, z)), normalised."""
+        if type(quat) is _ndarray:  # one float64 quaternion: the per-call fast path
+            q1 = _normalize_record(quat, scalar_first)
+            if q1 is not None:
+                r = _new_rotation(Rotation)
+                r._quat = q1
+                r._single = True
+                return r
         return Rotation(quat, normalize=True, scalar_first=scalar_first)
 
     @staticmethod
@@ -202,7 +205,7 @@ class Rotation:
             raise ValueError(f"Expected `matrix` to have shape (..., 3, 3), got {m.shape}")
         lead = m.shape[:-2]
         flat = _flat(m, 9)
-        out = np.empty((flat.shape[0], 4))
+        out = _empty((flat.shape[0], 4))
         bad = _core.from_matrix_scipy(flat, bool(assume_valid), out)
         if bad >= 0:
             raise ValueError("Non-positive determinant (left-handed or null coordinate frame) in "
@@ -234,7 +237,7 @@ class Rotation:
             a, seq = pad, _pad_sequence(seq)
         lead = a.shape[:-1]
         flat = _flat(a, 3)
-        out = np.empty((flat.shape[0], 4))
+        out = _empty((flat.shape[0], 4))
         _core.euler2quat(flat, parse_sequence(seq), True, bool(degrees), out)
         return Rotation._from_raw(out.reshape(lead + (4,)))
 
@@ -309,7 +312,7 @@ class Rotation:
         if scalar_first:
             return np.array(q, copy=True)
         flat = _flat(q, 4)
-        out = np.empty_like(flat)
+        out = _empty(flat.shape)
         _core.reorder_quat(flat, True, out)
         return out.reshape(q.shape)
 
@@ -317,7 +320,7 @@ class Rotation:
         """Active rotation matrices (..., 3, 3)."""
         lead = self._quat.shape[:-1]
         flat = _flat(self._quat, 4)
-        out = np.empty((flat.shape[0], 9))
+        out = _empty((flat.shape[0], 9))
         _core.quat2matrix(flat, True, out)
         return out.reshape(lead + (3, 3))
 
@@ -348,22 +351,24 @@ class Rotation:
             conv = _EULER_SEQ[seq] = parse_sequence(seq)
         st = SCIPY_SINGULAR_THRESHOLD if scipy_compatible else DEFAULT_SINGULAR_THRESHOLD
         if self._single:
-            w, x, y, z = self._quat.tolist()
-            a, b, c, sti, d = _core.quat2euler_one(w, x, y, z, conv, True,
-                                                   degrees if degrees is False or degrees is True
-                                                   else bool(degrees), st, DEFAULT_NEAR_THRESHOLD)
-            if sti == 2 and not suppress_warnings:  # EulerStatus.SINGULAR
-                warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
-            angles1 = _array((a, b, c))
-            if return_status:
-                return EulerResult(angles1, np.uint8(sti), np.float64(d))
-            return angles1
+            deg = degrees if degrees is False or degrees is True else bool(degrees)
+            r = _quat2euler_record(self._quat, conv, True, deg, st, DEFAULT_NEAR_THRESHOLD,
+                                   return_status)
+            if r is not None:  # None: not a C-contiguous float64 record (the general path)
+                if return_status:
+                    if r[1] == EulerStatus.SINGULAR and not suppress_warnings:
+                        warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+                    return EulerResult(*r)
+                angles1, sti = r
+                if sti == 2 and not suppress_warnings:  # EulerStatus.SINGULAR
+                    warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
+                return angles1
         lead = self._quat.shape[:-1]
         flat = _flat(self._quat, 4)
         n = flat.shape[0]
-        angles = np.empty(lead + (3,))
-        status = np.empty(lead, np.uint8)
-        dist = np.empty(lead if return_status else (0,))  # empty: the kernel skips it
+        angles = _empty(lead + (3,))
+        status = _empty(lead, _U8)
+        dist = _empty(lead) if return_status else np.empty((0,))  # empty: the kernel skips it
         _core.quat2euler(flat, conv, True, bool(degrees), st, DEFAULT_NEAR_THRESHOLD,
                          angles.reshape(n, 3), status.reshape(n), dist.reshape(-1))
         if not suppress_warnings and n and (status == EulerStatus.SINGULAR).any():

@@ -33,7 +33,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <mutex>
+#include <new>
 #include <numbers>
 #include <span>
 #include <string>
@@ -669,26 +673,153 @@ std::size_t normalize_quat(cin<T> q, bool from_scalar_last, cout2<T> out) {
   return bad.load();
 }
 
-/// One quaternion -> Euler through the same batch path (the per-call fast path of Python).
-template <class T>
-nb::tuple quat2euler_one(T a, T b, T c, T d, int conv_index, bool scalar_first, bool degrees,
-                         T singular_threshold, T near_threshold) {
+// --- the one-record fast paths ----------------------------------------------------------
+//
+// A call on one quaternion costs what the interpreter spends around it, not the conversion
+// (~50 ns): the functions below take the numpy array itself (read through the buffer
+// protocol, no nanobind array machinery), build their numpy results from objects the
+// Python layer registers once (init_one_record), and answer None whenever the input is
+// anything but the one plain case, so that the caller takes its general path (which checks
+// everything and words the errors). References held here are never released: they live as
+// long as the interpreter, and releasing them at exit would run after numpy is gone.
+
+struct one_record_objects {
+  PyObject* new_array3 = nullptr;      // a bound `copy` of a float64 (3,) array
+  PyObject* new_array4 = nullptr;      // a bound `copy` of a float64 (4,) array
+  PyObject* status_scalars = nullptr;  // tuple: np.uint8(k) for k in 0..255
+  PyObject* float64 = nullptr;         // the np.float64 type
+  PyObject* euler_result = nullptr;    // quatregion.EulerResult (a NamedTuple: a tuple subtype)
+};
+one_record_objects g_one;
+
+void init_one_record(nb::handle new_array3, nb::handle new_array4, nb::handle status_scalars,
+                     nb::handle float64, nb::handle euler_result) {
+  if (!PyTuple_Check(status_scalars.ptr()) || PyTuple_GET_SIZE(status_scalars.ptr()) != 256) {
+    throw nb::type_error("init_one_record: status_scalars must be a tuple of 256 scalars");
+  }
+  if (!PyType_Check(euler_result.ptr()) ||
+      !PyType_IsSubtype(reinterpret_cast<PyTypeObject*>(euler_result.ptr()), &PyTuple_Type)) {
+    throw nb::type_error("init_one_record: euler_result must be a tuple subtype");
+  }
+  g_one = {new_array3.inc_ref().ptr(), new_array4.inc_ref().ptr(),
+           status_scalars.inc_ref().ptr(), float64.inc_ref().ptr(),
+           euler_result.inc_ref().ptr()};
+}
+
+/// An instance of the registered EulerResult holding the three fields (what
+/// tuple.__new__(EulerResult, fields) does, without building the argument tuples).
+nb::object euler_result_of(nb::object angles, nb::object status, nb::object distance) {
+  auto* type = reinterpret_cast<PyTypeObject*>(g_one.euler_result);
+  PyObject* r = type->tp_alloc(type, 3);
+  if (r == nullptr) {
+    throw nb::python_error();
+  }
+  PyTuple_SET_ITEM(r, 0, angles.release().ptr());
+  PyTuple_SET_ITEM(r, 1, status.release().ptr());
+  PyTuple_SET_ITEM(r, 2, distance.release().ptr());
+  return nb::steal(r);
+}
+
+/// The n doubles of a 1-D C-contiguous float64 array of n elements, or false (no error set).
+bool read_f64_record(PyObject* o, double* out, Py_ssize_t n) {
+  Py_buffer view;
+  if (PyObject_GetBuffer(o, &view, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) != 0) {
+    PyErr_Clear();
+    return false;
+  }
+  const bool ok = view.ndim == 1 && view.shape != nullptr && view.shape[0] == n &&
+                  view.itemsize == 8 && view.format != nullptr && view.format[0] == 'd' &&
+                  view.format[1] == '\0';
+  if (ok) {
+    std::memcpy(out, view.buf, static_cast<std::size_t>(n) * sizeof(double));
+  }
+  PyBuffer_Release(&view);
+  return ok;
+}
+
+/// A fresh float64 array of n (3 or 4) holding `values`.
+nb::object new_f64_record(PyObject* maker, const double* values, Py_ssize_t n) {
+  nb::object arr = nb::steal(PyObject_CallNoArgs(maker));
+  if (!arr.is_valid()) {
+    throw nb::python_error();
+  }
+  Py_buffer view;
+  if (PyObject_GetBuffer(arr.ptr(), &view, PyBUF_C_CONTIGUOUS | PyBUF_WRITABLE) != 0) {
+    throw nb::python_error();
+  }
+  const bool ok = view.len == n * static_cast<Py_ssize_t>(sizeof(double));
+  if (ok) {
+    std::memcpy(view.buf, values, static_cast<std::size_t>(n) * sizeof(double));
+  }
+  PyBuffer_Release(&view);
+  if (!ok) {
+    throw nb::type_error("init_one_record: the registered array makers have the wrong size");
+  }
+  return arr;
+}
+
+bool is_bool(nb::handle h) noexcept { return h.ptr() == Py_True || h.ptr() == Py_False; }
+
+/// One float64 quaternion (a numpy (4,) array) -> with `full`, an EulerResult (angles (3,)
+/// array, status as np.uint8, distance as np.float64: what the general path returns for one
+/// record); without, (angles, status as int). None if q, or a flag, is not the plain case.
+nb::object quat2euler_record(nb::handle q, int conv_index, nb::handle scalar_first,
+                             nb::handle degrees, double singular_threshold,
+                             double near_threshold, bool full) {
+  if (g_one.new_array3 == nullptr) {
+    throw nb::type_error("quat2euler_record: init_one_record was not called");
+  }
+  double in[4];
+  if (!is_bool(scalar_first) || !is_bool(degrees) || !read_f64_record(q.ptr(), in, 4)) {
+    return nb::none();
+  }
   const qr::euler_convention conv = convention_at(conv_index);
-  qr::euler_options<T> opt;
+  qr::euler_options<double> opt;
   opt.singular_threshold = singular_threshold;
   opt.near_threshold = near_threshold;
-  const T in[4] = {a, b, c, d};
-  const qr::quaternion<T> q = load_quat(in, scalar_first);
-  qr::euler_angles<T> e;
+  const qr::quaternion<double> qq = load_quat(in, scalar_first.ptr() == Py_True);
+  qr::euler_angles<double> e;
   qr::euler_status st{};
-  T dist{};
+  double dist{};
   const qr::batch::thread_limit serial(1);  // see serial_if_small
-  qr::batch::to_euler(std::span<const qr::quaternion<T>>(&q, 1), conv,
-                      std::span<qr::euler_angles<T>>(&e, 1), std::span<qr::euler_status>(&st, 1),
-                      std::span<T>(&dist, 1), opt);
-  T angles[3] = {e.first, e.second, e.third};
-  finish_euler_block(angles, &st, &dist, 1, degrees);
-  return nb::make_tuple(angles[0], angles[1], angles[2], static_cast<int>(st), dist);
+  qr::batch::to_euler(std::span<const qr::quaternion<double>>(&qq, 1), conv,
+                      std::span<qr::euler_angles<double>>(&e, 1),
+                      std::span<qr::euler_status>(&st, 1), std::span<double>(&dist, 1), opt);
+  double angles[3] = {e.first, e.second, e.third};
+  finish_euler_block(angles, &st, &dist, 1, degrees.ptr() == Py_True);
+  nb::object arr = new_f64_record(g_one.new_array3, angles, 3);
+  const auto code = static_cast<Py_ssize_t>(st);
+  if (!full) {
+    return nb::make_tuple(arr, static_cast<int>(code));
+  }
+  nb::object status = nb::borrow(PyTuple_GET_ITEM(g_one.status_scalars, code));
+  nb::object d = nb::steal(PyFloat_FromDouble(dist));
+  nb::object dist_scalar = nb::steal(PyObject_CallOneArg(g_one.float64, d.ptr()));
+  if (!dist_scalar.is_valid()) {
+    throw nb::python_error();
+  }
+  return euler_result_of(std::move(arr), std::move(status), std::move(dist_scalar));
+}
+
+/// One float64 quaternion (a numpy (4,) array, scalar first or last) -> the unit quaternion,
+/// scalar first, as a fresh (4,) array (Rotation's one-record constructor). None if q is not
+/// the plain case, or its squared norm is zero, non-finite or not normal (the general path
+/// rescales those, and raises for zero).
+nb::object normalize_record(nb::handle q, nb::handle scalar_first) {
+  if (g_one.new_array4 == nullptr) {
+    throw nb::type_error("normalize_record: init_one_record was not called");
+  }
+  double in[4];
+  if (!is_bool(scalar_first) || !read_f64_record(q.ptr(), in, 4)) {
+    return nb::none();
+  }
+  // The batch path's own loop (normalize_quat), so that one record and a stack of them
+  // give the same bits; it counts a squared norm outside the normal range as abnormal.
+  double out[4];
+  if (normalize_range(in, out, 0, 1, scalar_first.ptr() == Py_False) != 0) {
+    return nb::none();
+  }
+  return new_f64_record(g_one.new_array4, out, 4);
 }
 
 // --- sequences ----------------------------------------------------------------------------
@@ -712,6 +843,172 @@ int parse_sequence(std::string_view s) {
 
 std::string sequence_string(int index) { return qr::to_string(convention_at(index)); }
 std::string sequence_axes_code(int index) { return qr::to_axes_code(convention_at(index)); }
+
+// --- the output pool ----------------------------------------------------------------------
+//
+// A fresh output of 10^6 records is tens of megabytes of memory the kernel has never mapped
+// for this process: the first write of every page faults, and on a virtual machine that
+// costs more than the conversion (7,800 faults, ~12 ms, for one (10^6, 4) float64 array
+// measured here; with numpy's transparent huge pages, up to 30 ms of compaction). The large
+// outputs of the package (quatregion._api / _rotation: _empty) therefore come from this
+// pool: a block freed by numpy (the array's owner capsule) is kept, mapped, for the next
+// output of about its size, up to a limit of cached bytes (QUATREGION_POOL_BYTES, read by
+// the package; 0 turns the pool off; quatregion.release_memory() frees what is cached).
+// Only the blocks no array uses are cached; an array keeps its block as long as it, or any
+// view of it, lives. Blocks are 64-byte aligned (a cache line; numpy asks for 16).
+
+class block_pool {
+ public:
+  static constexpr std::size_t granule = std::size_t{1} << 16;  // sizes rounded up to 64 KiB
+
+  struct block {
+    void* data;
+    std::size_t bytes;
+  };
+
+  /// A block of at least `bytes`: a cached one no more than a quarter larger, else a new one.
+  block take(std::size_t bytes) {
+    const std::size_t want = round_up(bytes);
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      std::size_t best = cached_.size();
+      for (std::size_t i = 0; i < cached_.size(); ++i) {
+        const std::size_t b = cached_[i].bytes;
+        if (b >= want && b - want <= want / 4 &&
+            (best == cached_.size() || b < cached_[best].bytes)) {
+          best = i;
+        }
+      }
+      if (best != cached_.size()) {
+        const block found = cached_[best];
+        cached_.erase(cached_.begin() + static_cast<std::ptrdiff_t>(best));
+        cached_bytes_ -= found.bytes;
+        return found;
+      }
+    }
+    void* p = std::aligned_alloc(64, want);
+    if (p == nullptr) {
+      throw std::bad_alloc();
+    }
+    return {p, want};
+  }
+
+  /// Back from an array that no longer needs it: cached (oldest blocks freed first to stay
+  /// under the limit), or freed if it alone is over the limit.
+  void give(block b) noexcept {
+    std::vector<void*> to_free;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (b.bytes > limit_) {
+        to_free.push_back(b.data);
+      } else {
+        while (cached_bytes_ + b.bytes > limit_ && !cached_.empty()) {
+          to_free.push_back(cached_.front().data);
+          cached_bytes_ -= cached_.front().bytes;
+          cached_.erase(cached_.begin());
+        }
+        try {
+          cached_.push_back(b);
+          cached_bytes_ += b.bytes;
+        } catch (...) {  // no memory for the list: free the block instead
+          to_free.push_back(b.data);
+        }
+      }
+    }
+    for (void* p : to_free) {
+      std::free(p);
+    }
+  }
+
+  /// Frees every cached block; returns the bytes freed.
+  std::size_t release() noexcept {
+    std::vector<block> blocks;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      blocks.swap(cached_);
+      cached_bytes_ = 0;
+    }
+    std::size_t freed = 0;
+    for (const block& b : blocks) {
+      freed += b.bytes;
+      std::free(b.data);
+    }
+    return freed;
+  }
+
+  void set_limit(std::size_t bytes) noexcept {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      limit_ = bytes;
+    }
+    if (bytes == 0) {
+      release();
+    }
+  }
+
+  [[nodiscard]] std::size_t limit() noexcept {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return limit_;
+  }
+
+  [[nodiscard]] std::size_t cached_bytes() noexcept {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return cached_bytes_;
+  }
+
+ private:
+  static std::size_t round_up(std::size_t bytes) {
+    if (bytes > std::numeric_limits<std::size_t>::max() - granule) {
+      throw std::bad_alloc();
+    }
+    return (bytes + granule - 1) / granule * granule;
+  }
+
+  std::mutex mutex_;
+  std::vector<block> cached_;
+  std::size_t cached_bytes_ = 0;
+  std::size_t limit_ = 0;
+};
+
+/// The process's pool. Never destroyed: arrays freed during interpreter shutdown still give
+/// their blocks back to it.
+block_pool& output_pool() {
+  static auto* pool = new block_pool();  // NOLINT(cppcoreguidelines-owning-memory)
+  return *pool;
+}
+
+template <class T>
+nb::object pooled_array(const std::vector<std::size_t>& shape) {
+  std::size_t count = 1;
+  for (const std::size_t d : shape) {
+    if (d != 0 && count > std::numeric_limits<std::size_t>::max() / sizeof(T) / d) {
+      throw std::bad_alloc();
+    }
+    count *= d;
+  }
+  auto* b = new block_pool::block(output_pool().take(std::max<std::size_t>(count, 1) * sizeof(T)));
+  nb::capsule owner(b, [](void* x) noexcept {
+    auto* blk = static_cast<block_pool::block*>(x);
+    output_pool().give(*blk);
+    delete blk;
+  });
+  return nb::ndarray<nb::numpy, T>(b->data, shape.size(), shape.data(), owner).cast();
+}
+
+/// An uninitialised C-contiguous array of `shape` and dtype `code` ('d', 'f' or 'B') whose
+/// memory comes from the output pool (np.empty's contract, pooled).
+nb::object pooled_empty(const std::vector<std::size_t>& shape, char code) {
+  switch (code) {
+    case 'd':
+      return pooled_array<double>(shape);
+    case 'f':
+      return pooled_array<float>(shape);
+    case 'B':
+      return pooled_array<std::uint8_t>(shape);
+    default:
+      throw nb::type_error("pooled_empty: dtype code must be 'd', 'f' or 'B'");
+  }
+}
 
 // --- regions and the paper's method ---------------------------------------------------------
 
@@ -1082,8 +1379,16 @@ NB_MODULE(_core, m) {
   m.doc() = "quatregion's compiled kernels (use the quatregion package, not this module)";
   bind_typed<double>(m);
   bind_typed<float>(m);
-  m.def("quat2euler_one", &quat2euler_one<double>, "a"_a, "b"_a, "c"_a, "d"_a, "conv"_a,
-        "scalar_first"_a, "degrees"_a, "singular_threshold"_a, "near_threshold"_a);
+  m.def("init_one_record", &init_one_record, "new_array3"_a, "new_array4"_a, "status_scalars"_a,
+        "float64"_a, "euler_result"_a);
+  m.def("quat2euler_record", &quat2euler_record, "q"_a, "conv"_a, "scalar_first"_a, "degrees"_a,
+        "singular_threshold"_a, "near_threshold"_a, "full"_a);
+  m.def("normalize_record", &normalize_record, "q"_a, "scalar_first"_a);
+  m.def("pooled_empty", &pooled_empty, "shape"_a, "code"_a);
+  m.def("set_pool_limit", [](std::size_t bytes) { output_pool().set_limit(bytes); }, "bytes"_a);
+  m.def("pool_limit", [] { return output_pool().limit(); });
+  m.def("pool_cached_bytes", [] { return output_pool().cached_bytes(); });
+  m.def("release_pool", [] { return output_pool().release(); });
   m.def("parse_sequence", &parse_sequence, "seq"_a);
   m.def("sequence_string", &sequence_string, "conv"_a);
   m.def("sequence_axes_code", &sequence_axes_code, "conv"_a);
