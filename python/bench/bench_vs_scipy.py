@@ -89,8 +89,8 @@ def main() -> int:
           lambda: qr.Rotation.from_euler(seq, e).as_quat(), 100)
     # quat -> matrix, also into one reused out= array (scipy has no out=; its column is the
     # same call): what a loop over chunks pays once its output is allocated. And the floor of
-    # any call that returns a fresh (n, 3, 3) float64 array: the kernel zeroing its pages plus
-    # one write (numpy's own np.ones), no conversion at all.
+    # a call that returns a fresh (n, 3, 3) float64 array of numpy's memory: the kernel zeroing
+    # its pages plus one write (np.ones), no conversion at all.
     out9 = np.empty((n, 3, 3))
     t_scipy_matrix, t_qm, t_rm, t_qm_out, t_floor = interleaved(
         [lambda: SR.from_quat(q_xyzw).as_matrix(), lambda: qr.quat2matrix(q_wxyz),
@@ -128,15 +128,16 @@ def main() -> int:
     for name, ts, tq, tr, target in rows:
         rq = ts / tq
         rr = ts / tr if tr == tr else float("nan")
-        tgt = f">= {target}x (Rotation >= {target / 1.5:.3g}x)" if target else "<= 2 us"
+        tgt = f">= {target}x (Rotation >= {target / 1.5:.3g}x)" if target else "<= 2 us (Rotation <= 3 us)"
         lines.append(f"| {name} | {fmt_t(ts)} | {fmt_t(tq)} | {rq:.1f}x | {fmt_t(tr)} | "
                      f"{'-' if rr != rr else f'{rr:.1f}x'} | {tgt} |")
     lines += [
         "",
-        f"Floor of a fresh output: `np.ones((N, 3, 3))` alone (page zeroing plus one write, no "
-        f"conversion) takes {fmt_t(t_floor)}, so no call that returns a new matrix array can "
-        f"beat scipy's quat -> matrix here by more than {t_scipy_matrix / t_floor:.1f}x; the "
-        "out= row writes into memory that is already mapped.",
+        f"Floor of a fresh numpy output: `np.ones((N, 3, 3))` alone (page zeroing plus one write, "
+        f"no conversion) takes {fmt_t(t_floor)}, {t_scipy_matrix / t_floor:.1f}x less than "
+        "scipy's quat -> matrix. quatregion's large outputs come from its output pool "
+        "(docs/python.md, Memory), memory already mapped by an earlier call, so a repeated "
+        "call does not pay that floor; the out= row writes into an array the caller keeps.",
     ]
     text = "\n".join(lines) + "\n"
     sys.stdout.write(text)

@@ -211,6 +211,24 @@ def test_difference_float32_input_is_float64():
     assert r.as_quat().dtype == np.float64
 
 
+def test_large_outputs_from_the_pool_are_ordinary_arrays():
+    """Outputs of 1 MiB or more live in the package's output pool (docs/python.md, Memory):
+    writable, C-contiguous, 64-byte aligned numpy arrays that do not own their memory, so the
+    in-place ndarray.resize refuses them (as it refuses any view); np.resize, copies and
+    pickling work as usual, and the values are those of an unpooled call."""
+    q = quats(100_000, 9)
+    big = Rotation.from_quat(q).as_quat()
+    assert not big.flags.owndata and big.base is not None
+    assert big.flags.writeable and big.flags.c_contiguous and big.ctypes.data % 64 == 0
+    with pytest.raises(ValueError):
+        big.resize((10, 4))
+    assert np.array_equal(np.resize(big, (10, 4)), big[:10])
+    again = pickle.loads(pickle.dumps(big))
+    assert np.array_equal(again, big)
+    chunks = np.concatenate([Rotation.from_quat(q[i:i + 1000]).as_quat() for i in range(0, len(q), 1000)])
+    assert np.array_equal(chunks, big)  # 32 kB outputs: np.empty, not the pool
+
+
 def test_scalar_order_round_trips():
     q = quats(1000, 8)
     r = Rotation(q, normalize=False)
