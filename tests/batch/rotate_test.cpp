@@ -1,6 +1,7 @@
 // batch::rotate (one rotation for many vectors, and vector i by quaternion i) against the
 // scalar rotate(q, v) at every SIMD level, every length through block and tail paths,
 // non-unit quaternions and in-place use.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <quatregion/batch.hpp>
@@ -114,4 +115,52 @@ TEMPLATE_TEST_CASE("batch rotate: out-of-range elements take the scalar path, in
       CHECK((w[i] == out[i] || (w[i].hasNaN() && out[i].hasNaN())));
     }
   }
+}
+
+TEMPLATE_TEST_CASE("batch rotate: spans of several MiB (non-temporal stores, alignment prologue)",
+                   "[batch][rotate]", float, double) {
+  // Outputs of >= 4 MiB take the streaming path on AVX-512: start them at several
+  // alignments so that the prologue length varies, and once in place. Every element is
+  // compared with the same call over short pieces (ordinary stores), which must give the
+  // same bits, and a sample with the scalar rotate.
+  using T = TestType;
+  const std::size_t n = (std::size_t(4) << 20) / (3 * sizeof(T)) + 29;
+  auto g = test::make_engine(63);
+  std::vector<quaternion<T>> q(n);
+  std::vector<vector3<T>> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    q[i] = (i % 3 == 0 ? T(2) : T(1)) * test::random_unit_quaternion<T>(g);
+    v[i] = vector3<T>(T(i % 17) - T(8), T(0.25) * T(i % 5), T(1) / T(i % 11 + 1));
+  }
+  q[n / 2] = T(1e-30) * q[n / 2];  // out of the kernel's range: the scalar path mid-span
+  const quaternion<T> one = T(0.5) * test::random_unit_quaternion<T>(g);
+  const std::size_t piece = 1000;  // 12-24 kB outputs: ordinary stores
+  std::vector<vector3<T>> ref_one(n), ref_each(n);
+  for (std::size_t b = 0; b < n; b += piece) {
+    const std::size_t len = std::min(piece, n - b);
+    batch::rotate(one, std::span<const vector3<T>>(v).subspan(b, len),
+                  std::span(ref_one).subspan(b, len));
+    batch::rotate(std::span<const quaternion<T>>(q).subspan(b, len),
+                  std::span<const vector3<T>>(v).subspan(b, len),
+                  std::span(ref_each).subspan(b, len));
+  }
+  for (std::size_t i = 0; i < n; i += 97) {
+    CHECK((ref_one[i] - rotate(one, v[i])).cwiseAbs().maxCoeff() <= bound(v[i]));
+    CHECK((ref_each[i] - rotate(q[i], v[i])).cwiseAbs().maxCoeff() <= bound(v[i]));
+  }
+  for (std::size_t shift : {0UL, 1UL, 2UL, 5UL}) {
+    INFO("shift " << shift);
+    std::vector<vector3<T>> a(n + shift), b(n + shift);
+    batch::rotate(one, std::span<const vector3<T>>(v), std::span(a).subspan(shift, n));
+    batch::rotate(std::span<const quaternion<T>>(q), std::span<const vector3<T>>(v),
+                  std::span(b).subspan(shift, n));
+    std::size_t bad = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      bad += (a[shift + i] == ref_one[i] && b[shift + i] == ref_each[i]) ? 0U : 1U;
+    }
+    CHECK(bad == 0);
+  }
+  std::vector<vector3<T>> w = v;
+  batch::rotate(std::span<const quaternion<T>>(q), std::span<const vector3<T>>(w), std::span(w));
+  CHECK(w == ref_each);
 }
