@@ -342,23 +342,29 @@ def test_bad_arguments():
 
 
 def test_many_threads_at_once():
-    q = random_quats(50000, 21)
-    expect = qr.quat2euler(q, "ZYX").angles
-    expect_m = qr.quat2matrix(q)
+    # The 3.6 MB matrices and 1.2 MB angles are output-pool arrays (>= 1 MiB): eight threads
+    # take and give back its blocks at once. Each thread converts its own quaternions and
+    # holds both results while it checks them, so two results sharing a block would show.
+    qs = [random_quats(50000, 21 + k) for k in range(8)]
+    expect = [qr.quat2euler(q, "ZYX").angles for q in qs]
+    expect_m = [qr.quat2matrix(q) for q in qs]
     errors = []
 
-    def work():
+    def work(k):
+        q = qs[k]
         try:
             for _ in range(5):
-                if not np.array_equal(qr.quat2euler(q, "ZYX").angles, expect):
-                    errors.append("euler")
-                if not np.array_equal(qr.quat2matrix(q), expect_m):
-                    errors.append("matrix")
+                angles = qr.quat2euler(q, "ZYX").angles
+                m = qr.quat2matrix(q)
                 qr.quat2euler(np.roll(q, 1, axis=1), "xyz", scalar_first=False)
+                if not np.array_equal(angles, expect[k]):
+                    errors.append("euler")
+                if not np.array_equal(m, expect_m[k]):
+                    errors.append("matrix")
         except Exception as e:  # pragma: no cover - reported below
             errors.append(repr(e))
 
-    threads = [threading.Thread(target=work) for _ in range(8)]
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(8)]
     for t in threads:
         t.start()
     for t in threads:

@@ -6,7 +6,6 @@ import gc
 import os
 import subprocess
 import sys
-import threading
 import warnings
 
 import numpy as np
@@ -165,30 +164,6 @@ def test_pool_limit_is_respected():
         qr.set_memory_pool_limit(-1)
     with pytest.raises(ValueError, match="nbytes"):
         qr.set_memory_pool_limit(1.5)
-
-
-def test_pool_under_many_threads():
-    q = np.random.default_rng(77).normal(size=(60_000, 4))
-    ref = qr.quat2matrix(q)
-    errors = []
-
-    def work():
-        try:
-            for _ in range(20):
-                m = qr.quat2matrix(q)
-                e = qr.quat2euler(q, "ZXY").angles
-                if not np.array_equal(m, ref):
-                    errors.append("matrix")
-                del m, e
-        except Exception as exc:  # pragma: no cover - reported below
-            errors.append(repr(exc))
-
-    threads = [threading.Thread(target=work) for _ in range(6)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert errors == []
 
 
 @pytest.mark.parametrize("value, cached", [("0", False), ("not-a-number", True)])
