@@ -183,6 +183,7 @@ def release_memory() -> int:
     still in use keep theirs."""
     return _core.release_pool()
 
+
 def parse_sequence(seq: str) -> int:
     """Index (0..23) of an Euler convention spelled as the CLI spells it.
 
