@@ -172,7 +172,8 @@ def _empty(shape: tuple, dtype: np.dtype = _F64) -> np.ndarray:
 
 def set_memory_pool_limit(nbytes: int) -> None:
     """Sets how many bytes of freed output arrays the package keeps mapped for reuse
-    (default 256 MiB, or ``QUATREGION_POOL_BYTES``); 0 turns the pool off and frees it."""
+    (default 256 MiB, or ``QUATREGION_POOL_BYTES``); cached blocks beyond the new limit are
+    freed, oldest first, so 0 turns the pool off and frees it."""
     if isinstance(nbytes, bool) or not isinstance(nbytes, (int, np.integer)) or nbytes < 0:
         raise ValueError(f"nbytes: expected an integer >= 0, got {nbytes!r}")
     _core.set_pool_limit(int(nbytes))

@@ -897,23 +897,21 @@ class block_pool {
   /// under the limit), or freed if it alone is over the limit.
   void give(block b) noexcept {
     std::vector<void*> to_free;
+    bool free_b = true;
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      if (b.bytes > limit_) {
-        to_free.push_back(b.data);
-      } else {
-        while (cached_bytes_ + b.bytes > limit_ && !cached_.empty()) {
-          to_free.push_back(cached_.front().data);
-          cached_bytes_ -= cached_.front().bytes;
-          cached_.erase(cached_.begin());
-        }
+      if (b.bytes <= limit_) {
+        trim_locked(limit_ - b.bytes, to_free);
         try {
           cached_.push_back(b);
           cached_bytes_ += b.bytes;
-        } catch (...) {  // no memory for the list: free the block instead
-          to_free.push_back(b.data);
+          free_b = false;
+        } catch (...) {  // no memory for the list: the block is freed instead
         }
       }
+    }
+    if (free_b) {
+      std::free(b.data);
     }
     for (void* p : to_free) {
       std::free(p);
@@ -936,13 +934,16 @@ class block_pool {
     return freed;
   }
 
+  /// A new cap; cached blocks beyond it are freed, oldest first (0: all of them).
   void set_limit(std::size_t bytes) noexcept {
+    std::vector<void*> to_free;
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       limit_ = bytes;
+      trim_locked(bytes, to_free);
     }
-    if (bytes == 0) {
-      release();
+    for (void* p : to_free) {
+      std::free(p);
     }
   }
 
@@ -962,6 +963,30 @@ class block_pool {
       throw std::bad_alloc();
     }
     return (bytes + granule - 1) / granule * granule;
+  }
+
+  /// Under the lock: moves the oldest cached blocks to `to_free` until at most `bytes` stay
+  /// cached. If the list cannot grow (no memory), they stay cached, over the cap, for now.
+  void trim_locked(std::size_t bytes, std::vector<void*>& to_free) noexcept {
+    std::size_t k = 0;
+    std::size_t kept = cached_bytes_;
+    while (kept > bytes && k < cached_.size()) {
+      kept -= cached_[k].bytes;
+      ++k;
+    }
+    if (k == 0) {
+      return;
+    }
+    try {
+      to_free.reserve(to_free.size() + k);
+    } catch (...) {
+      return;
+    }
+    for (std::size_t i = 0; i < k; ++i) {
+      to_free.push_back(cached_[i].data);
+    }
+    cached_.erase(cached_.begin(), cached_.begin() + static_cast<std::ptrdiff_t>(k));
+    cached_bytes_ = kept;
   }
 
   std::mutex mutex_;

@@ -157,7 +157,12 @@ def test_pool_limit_is_respected():
         smaller = [qr.quat2euler(q[:50_000], "XYZ") for _ in range(3)]  # 1.2 MB angles
         del smaller
         gc.collect()
-        assert 0 < _core.pool_cached_bytes() <= 4 << 20
+        cached = _core.pool_cached_bytes()
+        assert 0 < cached <= 4 << 20
+        # Lowering the limit frees what is cached beyond it, oldest block first.
+        qr.set_memory_pool_limit(cached - 1)
+        assert 0 < _core.pool_cached_bytes() < cached
+        assert _core.pool_limit() == cached - 1
     finally:
         qr.set_memory_pool_limit(qr._api._pool_limit_from_environment())
     with pytest.raises(ValueError, match="nbytes"):
