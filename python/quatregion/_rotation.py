@@ -33,7 +33,8 @@ _ndarray = np.ndarray
 # Typed for mypy (the stub says object): an array, or a result tuple; None for the general path.
 _normalize_record: Callable[..., Any] = _core.normalize_record
 _quat2euler_record: Callable[..., Any] = _core.quat2euler_record
-_new_rotation = object.__new__
+# As a plain int: comparing numpy uint8 values with the IntEnum member costs ~3.5-5 us more.
+_SINGULAR = int(EulerStatus.SINGULAR)
 
 _GIMBAL_WARNING = ("Gimbal lock detected. Setting third angle to zero since it is not possible "
                    "to uniquely determine all angles.")
@@ -190,10 +191,7 @@ class Rotation:
         if type(quat) is _ndarray:  # one float64 quaternion: the per-call fast path
             q1 = _normalize_record(quat, scalar_first)
             if q1 is not None:
-                r = _new_rotation(Rotation)
-                r._quat = q1
-                r._single = True
-                return r
+                return Rotation._from_raw(q1)
         return Rotation(quat, normalize=True, scalar_first=scalar_first)
 
     @staticmethod
@@ -354,15 +352,12 @@ class Rotation:
             deg = degrees if degrees is False or degrees is True else bool(degrees)
             r = _quat2euler_record(self._quat, conv, True, deg, st, DEFAULT_NEAR_THRESHOLD,
                                    return_status)
-            if r is not None:  # None: not a C-contiguous float64 record (the general path)
-                if return_status:
-                    if r[1] == EulerStatus.SINGULAR and not suppress_warnings:
-                        warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
-                    return EulerResult(*r)
-                angles1, sti = r
-                if sti == 2 and not suppress_warnings:  # EulerStatus.SINGULAR
+            # r: an EulerResult with return_status, else (angles, status); None: not a
+            # C-contiguous float64 record (the general path below).
+            if r is not None:
+                if r[1] == _SINGULAR and not suppress_warnings:
                     warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
-                return angles1
+                return r if return_status else r[0]
         lead = self._quat.shape[:-1]
         flat = _flat(self._quat, 4)
         n = flat.shape[0]
@@ -371,7 +366,7 @@ class Rotation:
         dist = _empty(lead) if return_status else np.empty((0,))  # empty: the kernel skips it
         _core.quat2euler(flat, conv, True, bool(degrees), st, DEFAULT_NEAR_THRESHOLD,
                          angles.reshape(n, 3), status.reshape(n), dist.reshape(-1))
-        if not suppress_warnings and n and (status == EulerStatus.SINGULAR).any():
+        if not suppress_warnings and n and (status == _SINGULAR).any():
             warnings.warn(_GIMBAL_WARNING, UserWarning, stacklevel=2)
         if return_status:
             if lead == ():
