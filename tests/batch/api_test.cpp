@@ -7,6 +7,7 @@
 #endif
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <vector>
@@ -235,6 +236,70 @@ TEST_CASE("batch quat -> Euler reproduces the mpmath reference data", "[batch]")
           CHECK(test::max_angle_diff(out[i], ref[i]->angles) <= 4e-15);
         }
       }
+    }
+  }
+}
+
+TEMPLATE_TEST_CASE("a whole span gives the bits of one record at a time (chunked loops)", "[batch]",
+                   float, double) {
+  // The AVX2 and SSE2 kernels run whole chunks of registers one stage at a time, the rest one
+  // register at a time, a tail through padded partial loads: every element must come out the
+  // same whichever of them converted it.
+  using T = TestType;
+  using Q = quaternion<T>;
+  auto g = test::make_engine(77);
+  const std::size_t n = 203;
+  std::vector<Q> q(n);
+  std::vector<vector3<T>> v(n);
+  std::uniform_real_distribution<T> u(T(-3), T(3));
+  for (std::size_t i = 0; i < n; ++i) {
+    q[i] = test::random_unit_quaternion<T>(g) * (i % 3 == 0 ? T(2.5) : T(1));
+    v[i] = vector3<T>(u(g), u(g), u(g));
+  }
+  q[10] = Q::wxyz(T(0.5), T(0.5), T(0.5), T(0.5));  // gimbal lock of ZYX
+  q[40] = Q::wxyz(T(1), T(0), T(0), T(0));
+  const auto same = [](const auto& a, const auto& b) {
+    return std::memcmp(&a, &b, sizeof(a)) == 0;
+  };
+  for (simd_level level : all_levels) {
+    INFO("level " << batch::to_string(level));
+    for (const char* name : {"ZYX", "zxz", "XYZ"}) {
+      const euler_convention conv = parse_convention(name).value();
+      std::vector<euler_angles<T>> e(n);
+      std::vector<euler_status> st(n);
+      std::vector<T> d(n);
+      REQUIRE(batch::to_euler(q, conv, e, st, d, {}, level) == n);
+      for (std::size_t i = 0; i < n; ++i) {
+        euler_angles<T> e1{};
+        euler_status s1{};
+        T d1{};
+        REQUIRE(batch::to_euler(std::span(q).subspan(i, 1), conv, std::span(&e1, 1),
+                                std::span(&s1, 1), std::span(&d1, 1), {}, level) == 1);
+        INFO(name << " element " << i);
+        CHECK(same(e[i], e1));
+        CHECK(s1 == st[i]);
+        CHECK(same(d[i], d1));
+      }
+    }
+    std::vector<matrix3<T>> m(n);
+    REQUIRE(batch::to_matrix(q, m, level) == n);
+    std::vector<Q> back(n);
+    REQUIRE(batch::to_quaternion(std::span<const matrix3<T>>(m), back, level) == n);
+    std::vector<vector3<T>> r(n);
+    REQUIRE(batch::rotate(q, v, r, level) == n);
+    for (std::size_t i = 0; i < n; ++i) {
+      INFO("element " << i);
+      matrix3<T> m1;
+      REQUIRE(batch::to_matrix(std::span(q).subspan(i, 1), std::span(&m1, 1), level) == 1);
+      CHECK(same(m[i], m1));
+      Q b1;
+      REQUIRE(batch::to_quaternion(std::span<const matrix3<T>>(m).subspan(i, 1), std::span(&b1, 1),
+                                   level) == 1);
+      CHECK(same(back[i], b1));
+      vector3<T> r1;
+      REQUIRE(batch::rotate(std::span(q).subspan(i, 1), std::span(v).subspan(i, 1),
+                            std::span(&r1, 1), level) == 1);
+      CHECK(same(r[i], r1));
     }
   }
 }

@@ -19,6 +19,21 @@ struct euler_lanes {
   mask<T, A> singular, near;
 };
 
+/// What the first stage of quat_to_euler leaves for the middle angle and the outer ones.
+template <class T, class A>
+struct euler_stage1 {
+  vec<T, A> root, hi;                      // the middle angle's atan_ratio operands
+  vec<T, A> y_diff, x_diff, y_sum, x_sum;  // arg((a + ib)(c -/+ id)), regular lanes
+  vec<T, A> y_sq, x_sq;                    // arg((u + iv)^2), singular lanes
+  mask<T, A> near_zero;                    // theta <= pi/2
+};
+/// What the second stage leaves for the outer angles.
+template <class T, class A>
+struct euler_stage2 {
+  vec<T, A> dist, theta, y1, x1, y3, x3;
+  mask<T, A> singular;
+};
+
 /// Bernardes-Viollet direct method on one register of quaternions: the algorithm of
 /// detail::euler_from_quaternion with the singular branch as selects, rearranged to need three
 /// divisions and one square root per lane (no per-lane branch, no call):
@@ -28,13 +43,13 @@ struct euler_lanes {
 ///    products selected per lane, so the two outer angles cost two atan2 in all.
 /// The angles equal the scalar ones modulo 2 pi up to rounding (a few ulp). Lanes whose squared
 /// norm is outside [norm_floor, norm_ceiling] are reported in `abnormal`.
+/// In three stages (euler_stage1, euler_stage2, euler_stage3), which a chunked loop runs over
+/// several registers one stage at a time (quat2euler in spans.hpp); composed here.
 template <class T, class A>
-[[nodiscard]] QUATREGION_BATCH_ALWAYS_INLINE euler_lanes<T, A> quat_to_euler(
-    const vec<T, A>& w, const vec<T, A> (&v)[3], const euler_plan& p, T singular_threshold,
-    T near_threshold, mask<T, A>& abnormal) noexcept {
+[[nodiscard]] QUATREGION_BATCH_ALWAYS_INLINE euler_stage1<T, A> euler_stage_products(
+    const vec<T, A>& w, const vec<T, A> (&v)[3], const euler_plan& p,
+    mask<T, A>& abnormal) noexcept {
   using V = vec<T, A>;
-  using M = mask<T, A>;
-  using K = atan_constants<T>;
   const V n2 = xsimd::fma(w, w, xsimd::fma(v[0], v[0], xsimd::fma(v[1], v[1], v[2] * v[2])));
   abnormal = non_finite_bits<T, A>(n2) | (n2 < V(norm_floor<T>)) | (n2 > V(norm_ceiling<T>));
   V a, b, c, d;
@@ -58,18 +73,12 @@ template <class T, class A>
   // are equal up to signs (a pure yaw of any scale: middle angle exactly 0).
   const V hh = rounded(a * a) + rounded(b * b);
   const V ll = rounded(c * c) + rounded(d * d);
-  const M near_zero = ll <= hh;  // theta <= pi/2
+  euler_stage1<T, A> r;
+  r.near_zero = ll <= hh;  // theta <= pi/2
   // dist = 2 atan(sqrt(min/max)) = 2 atan(sqrt(L H) / max): the distance to the nearer
   // singular value with full relative precision; theta from it without cancellation.
-  const V hi = xsimd::select(near_zero, hh, ll);
-  const V root = xsimd::sqrt(ll * hh);
-  const V half = atan_ratio<T, A>(root, hi);
-  const V dist = half + half;
-  const V theta = xsimd::select(near_zero, dist, V(K::pi_hi) - (dist - V(K::pi_lo)));
-
-  const M singular = dist <= V(singular_threshold);
-  const V zero(T(0));
-  const V one(T(1));
+  r.hi = xsimd::select(r.near_zero, hh, ll);
+  r.root = xsimd::sqrt(ll * hh);
   // arg((a + ib)(c - id)) = half_sum - half_diff, arg((a + ib)(c + id)) = half_sum + half_diff.
   // All four products are rounded alike (no fused multiply-add here), so symmetric inputs
   // cancel exactly as in the scalar path: a pure yaw gives a third angle of exactly 0, not a
@@ -78,33 +87,58 @@ template <class T, class A>
   const V bd = rounded(b * d);
   const V bc = rounded(b * c);
   const V ac = rounded(a * c);
-  const V y_diff = bc - ad;
-  const V x_diff = ac + bd;
-  const V y_sum = bc + ad;
-  const V x_sum = ac - bd;
+  r.y_diff = bc - ad;
+  r.x_diff = ac + bd;
+  r.y_sum = bc + ad;
+  r.x_sum = ac - bd;
   // At the singularity, twice one half angle: arg((u + iv)^2), (u, v) = (a, b) or (c, d).
-  const V u = xsimd::select(near_zero, a, c);
-  const V vv = xsimd::select(near_zero, b, d);
-  const V y_sq = u * vv;
-  const V x_sq = (u - vv) * (u + vv);
-  V y1, x1, y3, x3;
+  const V u = xsimd::select(r.near_zero, a, c);
+  const V vv = xsimd::select(r.near_zero, b, d);
+  r.y_sq = u * vv;
+  r.x_sq = (u - vv) * (u + vv);
+  return r;
+}
+
+/// Stage 2: the middle angle, the singular lanes and the outer angles' atan2 operands.
+template <class T, class A>
+[[nodiscard]] QUATREGION_BATCH_ALWAYS_INLINE euler_stage2<T, A> euler_stage_middle(
+    const euler_stage1<T, A>& s, const euler_plan& p, T singular_threshold) noexcept {
+  using V = vec<T, A>;
+  using K = atan_constants<T>;
+  euler_stage2<T, A> r;
+  const V half = atan_ratio<T, A>(s.root, s.hi);
+  r.dist = half + half;
+  r.theta = xsimd::select(s.near_zero, r.dist, V(K::pi_hi) - (r.dist - V(K::pi_lo)));
+  r.singular = r.dist <= V(singular_threshold);
+  const V zero(T(0));
+  const V one(T(1));
   if (p.intrinsic) {
     // e1 = 0, e3raw = 2 half_sum (theta ~ 0) or 2 half_diff (theta ~ pi).
-    y1 = xsimd::select(singular, zero, y_diff);
-    x1 = xsimd::select(singular, one, x_diff);
-    y3 = xsimd::select(singular, y_sq + y_sq, y_sum);
-    x3 = xsimd::select(singular, x_sq, x_sum);
+    r.y1 = xsimd::select(r.singular, zero, s.y_diff);
+    r.x1 = xsimd::select(r.singular, one, s.x_diff);
+    r.y3 = xsimd::select(r.singular, s.y_sq + s.y_sq, s.y_sum);
+    r.x3 = xsimd::select(r.singular, s.x_sq, s.x_sum);
   } else {
     // e3raw = 0, e1 = 2 half_sum (theta ~ 0) or -2 half_diff (theta ~ pi).
-    y3 = xsimd::select(singular, zero, y_sum);
-    x3 = xsimd::select(singular, one, x_sum);
-    const V y_sq2 = y_sq + y_sq;
-    y1 = xsimd::select(singular, xsimd::select(near_zero, y_sq2, -y_sq2), y_diff);
-    x1 = xsimd::select(singular, x_sq, x_diff);
+    r.y3 = xsimd::select(r.singular, zero, s.y_sum);
+    r.x3 = xsimd::select(r.singular, one, s.x_sum);
+    const V y_sq2 = s.y_sq + s.y_sq;
+    r.y1 = xsimd::select(r.singular, xsimd::select(s.near_zero, y_sq2, -y_sq2), s.y_diff);
+    r.x1 = xsimd::select(r.singular, s.x_sq, s.x_diff);
   }
-  V e1 = fast_atan2<T, A>(y1, x1);
-  V e3 = fast_atan2<T, A>(y3, x3);
-  V e2 = theta;
+  return r;
+}
+
+/// Stage 3: the outer angles, in the documented range, in the convention's order.
+template <class T, class A>
+[[nodiscard]] QUATREGION_BATCH_ALWAYS_INLINE euler_lanes<T, A> euler_stage_outer(
+    const euler_stage2<T, A>& s, const euler_plan& p, T near_threshold) noexcept {
+  using V = vec<T, A>;
+  using M = mask<T, A>;
+  using K = atan_constants<T>;
+  V e1 = fast_atan2<T, A>(s.y1, s.x1);
+  V e3 = fast_atan2<T, A>(s.y3, s.x3);
+  V e2 = s.theta;
   if (!p.symmetric) {
     e3 = with_sign<T, A>(e3, p.sign);
     e2 = e2 - V(K::pio2_hi);
@@ -113,11 +147,21 @@ template <class T, class A>
   const V pi(K::pi_hi);
   e1 = xsimd::select(e1 <= -pi, pi, e1);
   e3 = xsimd::select(e3 <= -pi, pi, e3);
-  const M near = dist < V(near_threshold);
+  const M near = s.dist < V(near_threshold);
   if (p.intrinsic) {
-    return {e3, e2, e1, dist, singular, near};
+    return {e3, e2, e1, s.dist, s.singular, near};
   }
-  return {e1, e2, e3, dist, singular, near};
+  return {e1, e2, e3, s.dist, s.singular, near};
+}
+
+template <class T, class A>
+[[nodiscard]] QUATREGION_BATCH_ALWAYS_INLINE euler_lanes<T, A> quat_to_euler(
+    const vec<T, A>& w, const vec<T, A> (&v)[3], const euler_plan& p, T singular_threshold,
+    T near_threshold, mask<T, A>& abnormal) noexcept {
+  return euler_stage_outer<T, A>(
+      euler_stage_middle<T, A>(euler_stage_products<T, A>(w, v, p, abnormal), p,
+                               singular_threshold),
+      p, near_threshold);
 }
 
 /// q <- q * (cos(t/2) + sin(t/2) e_k) (detail::right_multiply_axis).

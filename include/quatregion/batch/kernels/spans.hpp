@@ -110,7 +110,8 @@ template <class A, class T, quat_order O>
 std::size_t quat2euler(const T* src, std::size_t n, const euler_plan& p, T singular_threshold,
                        T near_threshold, T* dst, euler_status* status, T* distance) noexcept {
   using X = aos<T, A>;
-  constexpr std::size_t W = vec<T, A>::size;
+  using V = vec<T, A>;
+  constexpr std::size_t W = V::size;
   constexpr std::size_t rec = 3 * sizeof(T);
   mask<T, A> bad(false);
   std::size_t b = 0;
@@ -135,13 +136,41 @@ std::size_t quat2euler(const T* src, std::size_t n, const euler_plan& p, T singu
     }
   }
   if constexpr (!X::can_stream) {
-    // 4 (f64) or 8 (f32) lanes per register: four registers per step keep enough
-    // independent chains in flight to hide the arctangents' latency (docs/benchmarks.md).
-    while (b + 4 * W <= n) {
-      block.template operator()<store_mode::full>(W);
-      block.template operator()<store_mode::full>(W);
-      block.template operator()<store_mode::full>(W);
-      block.template operator()<store_mode::full>(W);
+    // 4 (f64) or 8 (f32) lanes per register: chunks of C registers, one stage of
+    // quat_to_euler at a time over the chunk, so that each arctangent's division -> polynomial
+    // chain has C independent neighbours in the instruction stream; one register at a time
+    // the out-of-order window held about two, and the kernel was latency-bound
+    // (docs/benchmarks.md). The same operations per lane: the same bits.
+    constexpr std::size_t C = 4;  // 4 measured best on Zen 3 (2: 10 % slower, 8: 5 %)
+    while (b + C * W <= n) {
+      euler_stage1<T, A> s1[C];
+      euler_stage2<T, A> s2[C];
+      for (std::size_t k = 0; k < C; ++k) {
+        V q[4];
+        X::load4(src + 4 * (b + k * W), q);
+        V w;
+        V v[3];
+        split_quat<O, T, A>(q, w, v);
+        mask<T, A> abnormal;
+        s1[k] = euler_stage_products<T, A>(w, v, p, abnormal);
+        bad = bad | abnormal;
+      }
+      for (std::size_t k = 0; k < C; ++k) {
+        s2[k] = euler_stage_middle<T, A>(s1[k], p, singular_threshold);
+      }
+      for (std::size_t k = 0; k < C; ++k) {
+        const euler_lanes<T, A> r = euler_stage_outer<T, A>(s2[k], p, near_threshold);
+        const V e[3] = {r.e1, r.e2, r.e3};
+        const std::size_t i = b + k * W;
+        X::template store3<false>(e, dst + 3 * i);
+        if (status != nullptr) {
+          X::status(r.singular, r.near, status + i);
+        }
+        if (distance != nullptr) {
+          r.dist.store_unaligned(distance + i);
+        }
+      }
+      b += C * W;
     }
   }
   while (b + 2 * W <= n) {
@@ -296,19 +325,15 @@ QUATREGION_BATCH_ALWAYS_INLINE void span_loop(std::size_t n, std::size_t& b, con
   X::fence(stream);
 }
 
-/// The column-major matrix of one register of quaternions (to_matrix, Eq. 30: s = 2 / |q|^2
-/// makes it norm-invariant).
+/// The matrix of quat_to_matrix from s = 2 / |q|^2.
 template <class T, class A>
-QUATREGION_BATCH_ALWAYS_INLINE void quat_to_matrix(const vec<T, A>& w, const vec<T, A> (&v)[3],
-                                                   vec<T, A> (&m)[9],
-                                                   mask<T, A>& any_abnormal) noexcept {
+QUATREGION_BATCH_ALWAYS_INLINE void quat_to_matrix_scaled(const vec<T, A>& w,
+                                                          const vec<T, A> (&v)[3],
+                                                          const vec<T, A>& s,
+                                                          vec<T, A> (&m)[9]) noexcept {
   using V = vec<T, A>;
   const V one(T(1));
   const V &x = v[0], &y = v[1], &z = v[2];
-  const V n2 = w * w + x * x + y * y + z * z;
-  any_abnormal = any_abnormal | non_finite_bits<T, A>(n2) | (n2 < V(norm_floor<T>)) |
-                 (n2 > V(norm_ceiling<T>));
-  const V s = V(T(2)) / n2;
   // The products in the scalar path's order ((s x) y, (s w) x, ...): the same roundings.
   const V sx = s * x, sy = s * y, sz = s * z, sw = s * w;
   const V xx = sx * x, yy = sy * y, zz = sz * z;
@@ -325,6 +350,19 @@ QUATREGION_BATCH_ALWAYS_INLINE void quat_to_matrix(const vec<T, A>& w, const vec
   m[8] = one - (xx + yy);
 }
 
+/// The column-major matrix of one register of quaternions (to_matrix, Eq. 30: s = 2 / |q|^2
+/// makes it norm-invariant).
+template <class T, class A>
+QUATREGION_BATCH_ALWAYS_INLINE void quat_to_matrix(const vec<T, A>& w, const vec<T, A> (&v)[3],
+                                                   vec<T, A> (&m)[9],
+                                                   mask<T, A>& any_abnormal) noexcept {
+  using V = vec<T, A>;
+  const V &x = v[0], &y = v[1], &z = v[2];
+  const V n2 = w * w + x * x + y * y + z * z;
+  any_abnormal = any_abnormal | non_finite_bits<T, A>(n2) | (n2 < V(norm_floor<T>)) |
+                 (n2 > V(norm_ceiling<T>));
+  quat_to_matrix_scaled<T, A>(w, v, V(T(2)) / n2, m);
+}
 /// @return non-zero if some element's squared norm is outside [norm_floor, norm_ceiling]
 /// (its matrix is then the caller's to redo on the scalar path, which rescales exactly).
 template <class A, class T, quat_order O>
@@ -359,6 +397,39 @@ std::size_t quat2matrix(const T* src, std::size_t n, T* dst) noexcept {
   // kernel's page zeroing leaves the lines dirty in the cache, and each non-temporal store
   // must first evict one), which is the common first call; docs/benchmarks.md.
   constexpr std::size_t W = V::size;
+  // Chunks of C registers in passes, as matrix2quat: the squared norms, the C divisions back
+  // to back, then the products and the stores.
+  constexpr std::size_t C = 8;
+  const auto chunk = [&]() QUATREGION_BATCH_LAMBDA_INLINE {
+    V q[C][4];
+    V s[C];
+    for (std::size_t k = 0; k < C; ++k) {
+      X::load4(src + 4 * (b + k * W), q[k]);
+      V w;
+      V v[3];
+      split_quat<O, T, A>(q[k], w, v);
+      const V n2 = w * w + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      bad = bad | non_finite_bits<T, A>(n2) | (n2 < V(norm_floor<T>)) | (n2 > V(norm_ceiling<T>));
+      s[k] = n2;
+    }
+    for (std::size_t k = 0; k < C; ++k) {
+      s[k] = V(T(2)) / s[k];
+    }
+    for (std::size_t k = 0; k < C; ++k) {
+      V w;
+      V v[3];
+      split_quat<O, T, A>(q[k], w, v);
+      V m[9];
+      quat_to_matrix_scaled<T, A>(w, v, s[k], m);
+      X::template store9<false>(m, dst + 9 * (b + k * W));
+    }
+    b += C * W;
+  };
+  if constexpr (!X::can_stream) {  // measured on AVX2; AVX-512 keeps its measured loop
+    while (b + C * W <= n) {
+      chunk();
+    }
+  }
   while (b + 2 * W <= n) {
     block.template operator()<store_mode::full>(W);
     block.template operator()<store_mode::full>(W);
@@ -373,22 +444,23 @@ std::size_t quat2matrix(const T* src, std::size_t n, T* dst) noexcept {
 }
 
 /// Shepperd/Markley on one register of column-major matrices: the four branches of
-/// to_quaternion(matrix3) as selects, renormalised and made canonical (w >= 0).
+/// to_quaternion(matrix3) as selects, not yet normalised (normalize_canonical with
+/// inverse_norm renormalises it and makes it canonical, w >= 0).
 template <class T, class A>
-QUATREGION_BATCH_ALWAYS_INLINE void matrix_to_quat(const vec<T, A> (&m)[9], vec<T, A>& w,
-                                                   vec<T, A> (&v)[3]) noexcept {
+QUATREGION_BATCH_ALWAYS_INLINE void matrix_to_quat_raw(const vec<T, A> (&m)[9], vec<T, A>& w,
+                                                       vec<T, A> (&v)[3]) noexcept {
   using V = vec<T, A>;
   using M = mask<T, A>;
   const V one(T(1));
   const V m00 = m[0], m10 = m[1], m20 = m[2], m01 = m[3], m11 = m[4], m21 = m[5], m02 = m[6],
           m12 = m[7], m22 = m[8];
   const V tr = m00 + m11 + m22;
+  // The branches in the scalar path's priority: c0, else c1, else c2, else the last. Every
+  // select below tests them in that order, so c1 and c2 need not exclude the earlier ones (a
+  // mask negation costs a 128-bit split and rejoin in xsimd's AVX2 code).
   const M c0 = (tr >= m00) & (tr >= m11) & (tr >= m22);
-  const M not0 = !c0;
-  const M c1 = not0 & (m00 >= m11) & (m00 >= m22);
-  const M not01 = not0 & !c1;
-  const M c2 = not01 & (m11 >= m22);
-  const M c3 = not01 & !c2;
+  const M c1 = (m00 >= m11) & (m00 >= m22);
+  const M c2 = m11 >= m22;
   const V arg =
       xsimd::select(c0, one + tr,
                     xsimd::select(c1, one + m00 - m11 - m22,
@@ -401,21 +473,33 @@ QUATREGION_BATCH_ALWAYS_INLINE void matrix_to_quat(const vec<T, A> (&m)[9], vec<
   const V d21 = m21 - m12, d02 = m02 - m20, d10 = m10 - m01;
   const V s01 = m01 + m10, s02 = m02 + m20, s12 = m12 + m21;
   w = xsimd::select(c0, arg, xsimd::select(c1, d21, xsimd::select(c2, d02, d10)));
-  v[0] = xsimd::select(c1, arg, xsimd::select(c0, d21, xsimd::select(c2, s01, s02)));
-  v[1] = xsimd::select(c2, arg, xsimd::select(c0, d02, xsimd::select(c1, s01, s12)));
-  v[2] = xsimd::select(c3, arg, xsimd::select(c0, d10, xsimd::select(c1, s02, s12)));
-  const V inv = one / xsimd::sqrt(w * w + v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  v[0] = xsimd::select(c0, d21, xsimd::select(c1, arg, xsimd::select(c2, s01, s02)));
+  v[1] = xsimd::select(c0, d02, xsimd::select(c1, s01, xsimd::select(c2, arg, s12)));
+  v[2] = xsimd::select(c0, d10, xsimd::select(c1, s02, xsimd::select(c2, s12, arg)));
+}
+
+/// The last step of matrix_to_quat: (w, v) divided by its norm and made canonical.
+template <class T, class A>
+QUATREGION_BATCH_ALWAYS_INLINE void normalize_canonical(vec<T, A>& w, vec<T, A> (&v)[3],
+                                                        const vec<T, A>& inv) noexcept {
   w = w * inv;
   for (auto& c : v) {
     c = c * inv;
   }
   canonicalize<T, A>(w, v);
 }
+/// 1 / |(w, v)| for normalize_canonical.
+template <class T, class A>
+QUATREGION_BATCH_ALWAYS_INLINE vec<T, A> inverse_norm(const vec<T, A>& w,
+                                                      const vec<T, A> (&v)[3]) noexcept {
+  return vec<T, A>(T(1)) / xsimd::sqrt(w * w + v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
 
 template <class A, class T, quat_order O>
 void matrix2quat(const T* src, std::size_t n, T* dst) noexcept {
   using X = aos<T, A>;
   using V = vec<T, A>;
+  constexpr std::size_t W = V::size;
   std::size_t b = 0;
   const auto block = [&]<store_mode M>(std::size_t cnt) QUATREGION_BATCH_LAMBDA_INLINE {
     V m[9];
@@ -427,7 +511,8 @@ void matrix2quat(const T* src, std::size_t n, T* dst) noexcept {
     }
     V w;
     V v[3];
-    matrix_to_quat<T, A>(m, w, v);
+    matrix_to_quat_raw<T, A>(m, w, v);
+    normalize_canonical<T, A>(w, v, inverse_norm<T, A>(w, v));
     V q[4];
     join_quat<O, T, A>(w, v, q);
     if constexpr (M == store_mode::partial) {
@@ -437,7 +522,68 @@ void matrix2quat(const T* src, std::size_t n, T* dst) noexcept {
     }
     b += cnt;
   };
-  span_loop<A, T>(n, b, dst, 4 * sizeof(T), block);
+  // Whole chunks of C registers in three passes: the unnormalised quaternions, then the C
+  // square roots and divisions, then the scaling and the stores. One register at a time, the
+  // sqrt -> division -> store chain (~90 cycles) kept about two registers in flight and the
+  // kernel latency-bound (16 cycles per f64 record on Zen 3); in passes, the divider works on
+  // independent lanes back to back (docs/benchmarks.md). The same operations on each lane, so
+  // the same bits as one register at a time.
+  constexpr std::size_t C = 8;
+  const auto chunk = [&]() QUATREGION_BATCH_LAMBDA_INLINE {
+    V wv[C][4];
+    V inv[C];
+    for (std::size_t k = 0; k < C; ++k) {
+      V m[9];
+      X::load9(src + 9 * (b + k * W), m);
+      V v[3];
+      matrix_to_quat_raw<T, A>(m, wv[k][0], v);
+      wv[k][1] = v[0];
+      wv[k][2] = v[1];
+      wv[k][3] = v[2];
+    }
+    for (std::size_t k = 0; k < C; ++k) {
+      const V v[3] = {wv[k][1], wv[k][2], wv[k][3]};
+      inv[k] = inverse_norm<T, A>(wv[k][0], v);
+    }
+    for (std::size_t k = 0; k < C; ++k) {
+      V w = wv[k][0];
+      V v[3] = {wv[k][1], wv[k][2], wv[k][3]};
+      normalize_canonical<T, A>(w, v, inv[k]);
+      V q[4];
+      join_quat<O, T, A>(w, v, q);
+      X::template store4<false>(q, dst + 4 * (b + k * W));
+    }
+    b += C * W;
+  };
+  const std::size_t lead = stream_prologue(dst, 4 * sizeof(T));
+  const bool stream = X::can_stream && n * 4 * sizeof(T) >= stream_min_bytes && lead < 64;
+  if (stream) {
+    for (std::size_t m = lead; m > 0 && b < n;) {
+      const std::size_t cnt = m < W ? m : W;
+      block.template operator()<store_mode::partial>(cnt < n - b ? cnt : n - b);
+      m -= cnt;
+    }
+    while (b + 2 * W <= n) {
+      block.template operator()<store_mode::stream>(W);
+      block.template operator()<store_mode::stream>(W);
+    }
+  }
+  if constexpr (!X::can_stream) {  // measured on AVX2; AVX-512 keeps its measured loop
+    while (b + C * W <= n) {
+      chunk();
+    }
+  }
+  while (b + 2 * W <= n) {
+    block.template operator()<store_mode::full>(W);
+    block.template operator()<store_mode::full>(W);
+  }
+  while (b + W <= n) {
+    block.template operator()<store_mode::full>(W);
+  }
+  if (b < n) {
+    block.template operator()<store_mode::partial>(n - b);
+  }
+  X::fence(stream);
 }
 
 /// out[i] = m v[i] for one column-major matrix m (batch::rotate by one rotation): the vectors
@@ -510,6 +656,44 @@ std::size_t rotate_each(const T* q, const T* src, std::size_t n, T* dst) noexcep
     }
     b += cnt;
   };
+  // double: chunks of C registers in passes, as quat2matrix (the squared norms, the divisions
+  // back to back, then the rotations and the stores); 1.2-1.5x faster on Zen 3 AVX2. Not for
+  // float (measured no faster: 8 lanes per division already) nor on AVX-512, whose loop was
+  // measured on its own machine.
+  constexpr std::size_t W = V::size;
+  constexpr std::size_t C = 4;
+  if constexpr (!X::can_stream && sizeof(T) == 8) {
+    while (b + C * W <= n) {
+      V r[C][4];
+      V s[C];
+      for (std::size_t k = 0; k < C; ++k) {
+        X::load4(q + 4 * (b + k * W), r[k]);
+        V v[3];
+        X::load3(src + 3 * (b + k * W), v);
+        const V &w = r[k][0], &x = r[k][1], &y = r[k][2], &z = r[k][3];
+        const V n2 = w * w + x * x + y * y + z * z;
+        const V v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+        ok = ok & (n2 >= V(norm_floor<T>)) & (n2 <= V(norm_ceiling<T>)) &
+             (v2 <= V(norm_ceiling<T>)) & ((v2 == V(T(0))) | (v2 >= V(norm_floor<T>)));
+        s[k] = n2;
+      }
+      for (std::size_t k = 0; k < C; ++k) {
+        s[k] = V(T(2)) / s[k];
+      }
+      for (std::size_t k = 0; k < C; ++k) {
+        V v[3];
+        X::load3(src + 3 * (b + k * W), v);  // again: out may be v itself, written below
+        const V &w = r[k][0], &x = r[k][1], &y = r[k][2], &z = r[k][3];
+        const V t0 = s[k] * (y * v[2] - z * v[1]);
+        const V t1 = s[k] * (z * v[0] - x * v[2]);
+        const V t2 = s[k] * (x * v[1] - y * v[0]);
+        const V o[3] = {v[0] + w * t0 + (y * t2 - z * t1), v[1] + w * t1 + (z * t0 - x * t2),
+                        v[2] + w * t2 + (x * t1 - y * t0)};
+        X::template store3<false>(o, dst + 3 * (b + k * W));
+      }
+      b += C * W;
+    }
+  }
   span_loop<A, T>(n, b, dst, 3 * sizeof(T), block);
   return xsimd::all(ok) ? 0U : 1U;
 }
