@@ -656,44 +656,6 @@ std::size_t rotate_each(const T* q, const T* src, std::size_t n, T* dst) noexcep
     }
     b += cnt;
   };
-  // double: chunks of C registers in passes, as quat2matrix (the squared norms, the divisions
-  // back to back, then the rotations and the stores); 1.2-1.5x faster on Zen 3 AVX2. Not for
-  // float (measured no faster: 8 lanes per division already) nor on AVX-512, whose loop was
-  // measured on its own machine.
-  constexpr std::size_t W = V::size;
-  constexpr std::size_t C = 4;
-  if constexpr (!X::can_stream && sizeof(T) == 8) {
-    while (b + C * W <= n) {
-      V r[C][4];
-      V s[C];
-      for (std::size_t k = 0; k < C; ++k) {
-        X::load4(q + 4 * (b + k * W), r[k]);
-        V v[3];
-        X::load3(src + 3 * (b + k * W), v);
-        const V &w = r[k][0], &x = r[k][1], &y = r[k][2], &z = r[k][3];
-        const V n2 = w * w + x * x + y * y + z * z;
-        const V v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-        ok = ok & (n2 >= V(norm_floor<T>)) & (n2 <= V(norm_ceiling<T>)) &
-             (v2 <= V(norm_ceiling<T>)) & ((v2 == V(T(0))) | (v2 >= V(norm_floor<T>)));
-        s[k] = n2;
-      }
-      for (std::size_t k = 0; k < C; ++k) {
-        s[k] = V(T(2)) / s[k];
-      }
-      for (std::size_t k = 0; k < C; ++k) {
-        V v[3];
-        X::load3(src + 3 * (b + k * W), v);  // again: out may be v itself, written below
-        const V &w = r[k][0], &x = r[k][1], &y = r[k][2], &z = r[k][3];
-        const V t0 = s[k] * (y * v[2] - z * v[1]);
-        const V t1 = s[k] * (z * v[0] - x * v[2]);
-        const V t2 = s[k] * (x * v[1] - y * v[0]);
-        const V o[3] = {v[0] + w * t0 + (y * t2 - z * t1), v[1] + w * t1 + (z * t0 - x * t2),
-                        v[2] + w * t2 + (x * t1 - y * t0)};
-        X::template store3<false>(o, dst + 3 * (b + k * W));
-      }
-      b += C * W;
-    }
-  }
   span_loop<A, T>(n, b, dst, 3 * sizeof(T), block);
   return xsimd::all(ok) ? 0U : 1U;
 }
