@@ -43,8 +43,9 @@ struct euler_stage2 {
 ///    products selected per lane, so the two outer angles cost two atan2 in all.
 /// The angles equal the scalar ones modulo 2 pi up to rounding (a few ulp). Lanes whose squared
 /// norm is outside [norm_floor, norm_ceiling] are reported in `abnormal`.
-/// In three stages (euler_stage1, euler_stage2, euler_stage3), which a chunked loop runs over
-/// several registers one stage at a time (quat2euler in spans.hpp); composed here.
+/// In three stages: euler_stage_products (here), euler_stage_middle and euler_stage_outer,
+/// which quat_to_euler below composes and the chunked loop of quat2euler (spans.hpp) runs over
+/// several registers one stage at a time.
 template <class T, class A>
 [[nodiscard]] QUATREGION_BATCH_ALWAYS_INLINE euler_stage1<T, A> euler_stage_products(
     const vec<T, A>& w, const vec<T, A> (&v)[3], const euler_plan& p,
@@ -154,6 +155,7 @@ template <class T, class A>
   return {e1, e2, e3, s.dist, s.singular, near};
 }
 
+/// The three stages on one register.
 template <class T, class A>
 [[nodiscard]] QUATREGION_BATCH_ALWAYS_INLINE euler_lanes<T, A> quat_to_euler(
     const vec<T, A>& w, const vec<T, A> (&v)[3], const euler_plan& p, T singular_threshold,
