@@ -555,35 +555,12 @@ void matrix2quat(const T* src, std::size_t n, T* dst) noexcept {
     }
     b += C * W;
   };
-  const std::size_t lead = stream_prologue(dst, 4 * sizeof(T));
-  const bool stream = X::can_stream && n * 4 * sizeof(T) >= stream_min_bytes && lead < 64;
-  if (stream) {
-    for (std::size_t m = lead; m > 0 && b < n;) {
-      const std::size_t cnt = m < W ? m : W;
-      block.template operator()<store_mode::partial>(cnt < n - b ? cnt : n - b);
-      m -= cnt;
-    }
-    while (b + 2 * W <= n) {
-      block.template operator()<store_mode::stream>(W);
-      block.template operator()<store_mode::stream>(W);
-    }
-  }
   if constexpr (!X::can_stream) {  // measured on AVX2; AVX-512 keeps its measured loop
     while (b + C * W <= n) {
       chunk();
     }
   }
-  while (b + 2 * W <= n) {
-    block.template operator()<store_mode::full>(W);
-    block.template operator()<store_mode::full>(W);
-  }
-  while (b + W <= n) {
-    block.template operator()<store_mode::full>(W);
-  }
-  if (b < n) {
-    block.template operator()<store_mode::partial>(n - b);
-  }
-  X::fence(stream);
+  span_loop<A, T>(n, b, dst, 4 * sizeof(T), block);  // the rest (on AVX-512: everything)
 }
 
 /// out[i] = m v[i] for one column-major matrix m (batch::rotate by one rotation): the vectors
