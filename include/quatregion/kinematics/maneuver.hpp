@@ -83,11 +83,19 @@ class command_schedule {
     impulses_.assign(nb, {});
     // O(n log n): each spread command adds its rate where it starts and takes it back where it
     // ends (a difference array over the breakpoints), then one sweep sums them. The running sums
-    // are compensated (Neumaier), and a component with no command active is exactly 0, so the
-    // rates are those of summing the active commands directly, without residues in between.
+    // are compensated (Neumaier), and so are the deltas of commands that share a breakpoint
+    // (their rounding errors go into `low`), and a component with no command active is exactly
+    // 0, so the rates are those of summing the active commands directly, without residues in
+    // between.
     struct delta {
       T rate[2][3]{};
+      T low[2][3]{};
       int count[2][3]{};
+    };
+    const auto neumaier = [](T& sum, T& comp, T x) noexcept {
+      const T t = sum + x;
+      comp += std::fabs(sum) >= std::fabs(x) ? (sum - t) + x : (x - t) + sum;
+      sum = t;
     };
     std::vector<delta> d(nb + 1);
     for (const auto& c : cmds) {
@@ -103,8 +111,8 @@ class command_schedule {
       if (a < 0 || a > 2) {
         continue;  // not a valid axis (valid() refuses it)
       }
-      d[i0].rate[f][a] += rate;
-      d[i1].rate[f][a] -= rate;
+      neumaier(d[i0].rate[f][a], d[i0].low[f][a], rate);
+      neumaier(d[i1].rate[f][a], d[i1].low[f][a], -rate);
       ++d[i0].count[f][a];
       --d[i1].count[f][a];
     }
@@ -120,11 +128,8 @@ class command_schedule {
             comp[f][a] = T(0);
             continue;
           }
-          const T x = d[i].rate[f][a];
-          const T t = sum[f][a] + x;
-          comp[f][a] +=
-              std::fabs(sum[f][a]) >= std::fabs(x) ? (sum[f][a] - t) + x : (x - t) + sum[f][a];
-          sum[f][a] = t;
+          neumaier(sum[f][a], comp[f][a], d[i].rate[f][a]);
+          comp[f][a] += d[i].low[f][a];
         }
       }
       for (int a = 0; a < 3; ++a) {
@@ -197,7 +202,11 @@ class command_schedule {
 /// through, "alpha = alpha"): the running sum of the body-x commands up to time t, a spread
 /// command contributing in proportion to its elapsed time (angle * (t - t_start) /
 /// (t_end - t_start)), an instantaneous one fully from its time on; wrapped to (-pi, pi].
-/// `at(t)` costs O(log n): prefix sums over the commands sorted by start and by end.
+/// `at(t)` costs O(log n): prefix sums over the commands sorted by start and by end. The
+/// running commands' share is t * sum(rate) - sum(rate * t_start) over prefix differences, in
+/// which a short command's large rate cancels: the sums, the products and that difference are
+/// carried as unevaluated pairs hi + lo (error-free two-sum and fma two-product), so the result
+/// is within a few ulp of the direct per-command formula instead of ~eps * rate * t off.
 template <real_scalar T>
 class body_roll_sum {
  public:
@@ -214,8 +223,9 @@ class body_roll_sum {
         steps_.push_back({c.t_start, c.angle});
       } else {
         const T rate = c.angle / (c.t_end - c.t_start);
-        starts_.push_back({c.t_start, rate, rate * c.t_start});
-        ends_.push_back({c.t_end, rate, rate * c.t_start, c.angle});
+        const pair rate_t0 = two_prod(rate, c.t_start);
+        starts_.push_back({c.t_start, rate, rate_t0});
+        ends_.push_back({c.t_end, rate, rate_t0, c.angle});
       }
     }
     auto by_time = [](const auto& a, const auto& b) { return a.t < b.t; };
@@ -225,16 +235,8 @@ class body_roll_sum {
     prefix(
         steps_, [](auto& e) -> auto& { return e.sum_angle; },
         [](const auto& e) { return e.angle; });
-    prefix(
-        starts_, [](auto& e) -> auto& { return e.sum_rate; }, [](const auto& e) { return e.rate; });
-    prefix(
-        starts_, [](auto& e) -> auto& { return e.sum_rate_t0; },
-        [](const auto& e) { return e.rate_t0; });
-    prefix(
-        ends_, [](auto& e) -> auto& { return e.sum_rate; }, [](const auto& e) { return e.rate; });
-    prefix(
-        ends_, [](auto& e) -> auto& { return e.sum_rate_t0; },
-        [](const auto& e) { return e.rate_t0; });
+    prefix_pairs(starts_);
+    prefix_pairs(ends_);
     prefix(
         ends_, [](auto& e) -> auto& { return e.sum_angle; }, [](const auto& e) { return e.angle; });
   }
@@ -256,11 +258,18 @@ class body_roll_sum {
       sum += ends_[n_ended - 1].sum_angle;
     }
     if (n_started > n_ended) {
-      const T rate = (n_started > 0 ? starts_[n_started - 1].sum_rate : T(0)) -
-                     (n_ended > 0 ? ends_[n_ended - 1].sum_rate : T(0));
-      const T rate_t0 = (n_started > 0 ? starts_[n_started - 1].sum_rate_t0 : T(0)) -
-                        (n_ended > 0 ? ends_[n_ended - 1].sum_rate_t0 : T(0));
-      sum += t * rate - rate_t0;
+      const pair zero{};
+      const pair& s_rate = n_started > 0 ? starts_[n_started - 1].sum_rate : zero;
+      const pair& s_rate_t0 = n_started > 0 ? starts_[n_started - 1].sum_rate_t0 : zero;
+      const pair& e_rate = n_ended > 0 ? ends_[n_ended - 1].sum_rate : zero;
+      const pair& e_rate_t0 = n_ended > 0 ? ends_[n_ended - 1].sum_rate_t0 : zero;
+      const pair rate = add(s_rate, negate(e_rate));
+      const pair rate_t0 = add(s_rate_t0, negate(e_rate_t0));
+      // t * rate as a pair: the exact product of the high part plus t times the low part.
+      pair t_rate = two_prod(t, rate.hi);
+      t_rate.lo += t * rate.lo;
+      const pair running = add(t_rate, negate(rate_t0));
+      sum += running.hi + running.lo;
     }
     return sum;
   }
@@ -277,22 +286,53 @@ class body_roll_sum {
     T angle;
     T sum_angle{0};
   };
+  /// An unevaluated sum hi + lo (|lo| <= ulp(hi) / 2 after add()).
+  struct pair {
+    T hi{0};
+    T lo{0};
+  };
+  [[nodiscard]] static pair two_sum(T a, T b) noexcept {
+    const T s = a + b;
+    const T bb = s - a;
+    return {s, (a - (s - bb)) + (b - bb)};
+  }
+  [[nodiscard]] static pair two_prod(T a, T b) noexcept {
+    const T p = a * b;
+    return {p, std::fma(a, b, -p)};
+  }
+  [[nodiscard]] static pair negate(const pair& a) noexcept { return {-a.hi, -a.lo}; }
+  [[nodiscard]] static pair add(const pair& a, const pair& b) noexcept {
+    const pair s = two_sum(a.hi, b.hi);
+    return two_sum(s.hi, s.lo + (a.lo + b.lo));
+  }
   struct start_entry {
     T t;
     T rate;
-    T rate_t0;
-    T sum_rate{0};
-    T sum_rate_t0{0};
+    pair rate_t0;
+    pair sum_rate{};
+    pair sum_rate_t0{};
   };
   struct end_entry {
     T t;
     T rate;
-    T rate_t0;
+    pair rate_t0;
     T angle;
-    T sum_rate{0};
-    T sum_rate_t0{0};
+    pair sum_rate{};
+    pair sum_rate_t0{};
     T sum_angle{0};
   };
+
+  template <class V>
+  static void prefix_pairs(V& v) noexcept {
+    pair rate{};
+    pair rate_t0{};
+    for (auto& e : v) {
+      rate = add(rate, pair{e.rate, T(0)});
+      rate_t0 = add(rate_t0, e.rate_t0);
+      e.sum_rate = rate;
+      e.sum_rate_t0 = rate_t0;
+    }
+  }
 
   template <class V, class Dst, class Src>
   static void prefix(V& v, Dst dst, Src src) noexcept {
