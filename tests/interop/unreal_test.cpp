@@ -43,9 +43,14 @@ TEST_CASE("Unreal FRotator: Pitch, Yaw, Roll in degrees; in FRD it is aerospace 
               .norm() < 1e-14);
     CHECK(same_rotation(interop::unreal::from_frd(interop::unreal::to_frd(qu)), qu, 1e-15));
     const auto back = interop::unreal::rotator_from_frd(interop::unreal::to_frd(qu));
+    // Yaw and roll are recovered to the quaternion's rounding divided by the distance to the
+    // lock (pitch +-90), as the library's accuracy contract says: a pitch within 1e-3 degree
+    // of the lock (|cos| ~ 2e-5) may move them by ~1e-11 rad.
+    const double outer_tol = 1e-10 + 1e-13 / std::cos(deg_to_rad(p));
+    INFO("pitch " << p << " yaw " << y << " roll " << r);
     CHECK(std::fabs(back.pitch - p) < 1e-10);
-    CHECK(std::fabs(back.yaw - y) < 1e-10);
-    CHECK(std::fabs(back.roll - r) < 1e-10);
+    CHECK(std::fabs(back.yaw - y) < outer_tol);
+    CHECK(std::fabs(back.roll - r) < outer_tol);
   }
   // Windings are reduced exactly (fmod) before the half angle.
   CHECK(same_rotation(interop::unreal::rotator_to_quaternion(30.0, 720.0 + 45.0, -360.0),
