@@ -359,8 +359,9 @@ TEST_CASE("huge angles give the correctly reduced rotation (issue 11, item 6)", 
     INFO("a = " << a);
     const quaterniond q = to_quaternion(euler_angles<double>{a, 0, 0}, zyx);
     const Eigen::Vector3d r = rotate(q, x);
-    CHECK(std::fabs(r.x() - std::cos(a)) < 4e-16);
-    CHECK(std::fabs(r.y() - std::sin(a)) < 4e-16);
+    // rotate() rounds a few times on the way (its bound is a few ulp of |v| = 1): 1e-15.
+    CHECK(std::fabs(r.x() - std::cos(a)) < 1e-15);
+    CHECK(std::fabs(r.y() - std::sin(a)) < 1e-15);
     CHECK(std::fabs(r.z()) == 0.0);
     CHECK(std::fabs(squared_norm(q) - 1) < 4e-16);
   }
