@@ -61,7 +61,12 @@ void run(fuzz::byte_reader& in, int shift) {
   const vector3<T> w(std::ldexp(x, shift), std::ldexp(y, shift), std::ldexp(z, shift));
   if (std::ldexp(w.x(), -shift) == x && std::ldexp(w.y(), -shift) == y &&
       std::ldexp(w.z(), -shift) == z && w.allFinite()) {
-    if (rel >= rel_floor) {
+    // The tolerance classify_relative forms is rel times the norm of the (rescaled) vector:
+    // that product, not rel alone, must stay normal at both scales.
+    const T tv = rel * detail::rescaled(v).value.norm();
+    const T tw = rel * detail::rescaled(w).value.norm();
+    if (rel >= rel_floor && tv >= std::numeric_limits<T>::min() &&
+        tw >= std::numeric_limits<T>::min()) {
       const region_result rw = classify_relative(w, rel);
       check(rw.status == rr.status);
       check(rw.sign == rr.sign);
