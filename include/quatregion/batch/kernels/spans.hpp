@@ -350,6 +350,18 @@ QUATREGION_BATCH_ALWAYS_INLINE void quat_to_matrix_scaled(const vec<T, A>& w,
   m[8] = one - (xx + yy);
 }
 
+/// |q|^2 of one register; lanes outside [norm_floor, norm_ceiling] (or not finite) are added
+/// to `any_abnormal`.
+template <class T, class A>
+QUATREGION_BATCH_ALWAYS_INLINE vec<T, A> checked_norm2(const vec<T, A>& w, const vec<T, A> (&v)[3],
+                                                       mask<T, A>& any_abnormal) noexcept {
+  using V = vec<T, A>;
+  const V n2 = w * w + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+  any_abnormal = any_abnormal | non_finite_bits<T, A>(n2) | (n2 < V(norm_floor<T>)) |
+                 (n2 > V(norm_ceiling<T>));
+  return n2;
+}
+
 /// The column-major matrix of one register of quaternions (to_matrix, Eq. 30: s = 2 / |q|^2
 /// makes it norm-invariant).
 template <class T, class A>
@@ -357,11 +369,7 @@ QUATREGION_BATCH_ALWAYS_INLINE void quat_to_matrix(const vec<T, A>& w, const vec
                                                    vec<T, A> (&m)[9],
                                                    mask<T, A>& any_abnormal) noexcept {
   using V = vec<T, A>;
-  const V &x = v[0], &y = v[1], &z = v[2];
-  const V n2 = w * w + x * x + y * y + z * z;
-  any_abnormal = any_abnormal | non_finite_bits<T, A>(n2) | (n2 < V(norm_floor<T>)) |
-                 (n2 > V(norm_ceiling<T>));
-  quat_to_matrix_scaled<T, A>(w, v, V(T(2)) / n2, m);
+  quat_to_matrix_scaled<T, A>(w, v, V(T(2)) / checked_norm2<T, A>(w, v, any_abnormal), m);
 }
 /// @return non-zero if some element's squared norm is outside [norm_floor, norm_ceiling]
 /// (its matrix is then the caller's to redo on the scalar path, which rescales exactly).
@@ -408,9 +416,7 @@ std::size_t quat2matrix(const T* src, std::size_t n, T* dst) noexcept {
       V w;
       V v[3];
       split_quat<O, T, A>(q[k], w, v);
-      const V n2 = w * w + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-      bad = bad | non_finite_bits<T, A>(n2) | (n2 < V(norm_floor<T>)) | (n2 > V(norm_ceiling<T>));
-      s[k] = n2;
+      s[k] = checked_norm2<T, A>(w, v, bad);
     }
     for (std::size_t k = 0; k < C; ++k) {
       s[k] = V(T(2)) / s[k];
