@@ -2,11 +2,15 @@
 // level, including the lanes recomputed by the scalar path at piece boundaries; the thread
 // count's precedence (thread_limit > set_num_threads > QUATREGION_NUM_THREADS > cores); nested
 // and concurrent calls run serially instead of oversubscribing.
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <quatregion/batch.hpp>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "support/catch.hpp"
@@ -200,6 +204,79 @@ TEST_CASE("nested and concurrent batch calls stay correct and do not oversubscri
   for (const auto& o : outs) {
     CHECK(same_bits(o, ref));
   }
+}
+
+TEST_CASE("threads claim pieces in turn: a held-up thread does not hold the others' pieces",
+          "[batch][threads]") {
+  // 2 threads and a span of 16 minimum pieces: 2 * pieces_per_thread pieces, cut at multiples
+  // of 64, covering the span once. The caller's first piece (the one at 0) waits until every
+  // other piece has been run: only the worker can run them, so it must claim past its share.
+  // (A wait bounded at 60 s, so that a regression fails instead of hanging.)
+  const std::size_t n = 16 * batch::parallel_min_elements + 100;
+  const unsigned parts = 2 * batch::pieces_per_thread;
+  {  // first grow the pool past 2 threads: its spare workers must stay out of the call below
+    batch::thread_limit five(5);
+    detail::batch_parallel(n, [](std::size_t, std::size_t) noexcept {});
+  }
+  batch::thread_limit two(2);
+  std::atomic<unsigned> others{0};
+  std::atomic<bool> waited_out{false};
+  std::vector<std::size_t> begin_of;
+  std::vector<std::size_t> end_of;
+  std::vector<std::thread::id> who;
+  std::mutex m;
+  detail::batch_parallel(n, [&](std::size_t b, std::size_t e) noexcept {
+    if (b == 0) {
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+      while (others.load() + 1 < parts) {
+        if (std::chrono::steady_clock::now() > deadline) {
+          waited_out = true;
+          break;
+        }
+        std::this_thread::yield();
+      }
+    } else {
+      others.fetch_add(1);
+    }
+    const std::lock_guard<std::mutex> lk(m);
+    begin_of.push_back(b);
+    end_of.push_back(e);
+    who.push_back(std::this_thread::get_id());
+  });
+  CHECK_FALSE(waited_out.load());
+  REQUIRE(begin_of.size() == parts);
+  std::vector<std::pair<std::size_t, std::size_t>> pieces;
+  for (std::size_t i = 0; i < begin_of.size(); ++i) {
+    pieces.emplace_back(begin_of[i], end_of[i]);
+  }
+  std::sort(pieces.begin(), pieces.end());
+  std::size_t at = 0;
+  for (const auto& [b, e] : pieces) {
+    CHECK(b == at);
+    CHECK(b % 64 == 0);
+    CHECK(e > b);
+    at = e;
+  }
+  CHECK(at == n);
+  std::sort(who.begin(), who.end());
+  CHECK(std::unique(who.begin(), who.end()) - who.begin() == 2);  // no more threads than asked
+  // Every thread gets the same number of pieces, each at least parallel_min_elements.
+  const auto count = [](std::size_t len) {
+    std::atomic<unsigned> k{0};
+    std::atomic<std::size_t> smallest{len};
+    detail::batch_parallel(len, [&](std::size_t b, std::size_t e) noexcept {
+      k.fetch_add(1);
+      for (std::size_t cur = smallest.load();
+           e - b < cur && !smallest.compare_exchange_weak(cur, e - b);) {
+      }
+    });
+    CHECK(smallest.load() >= batch::parallel_min_elements);
+    return k.load();
+  };
+  CHECK(count(2 * batch::parallel_min_elements - 1) == 1);
+  CHECK(count(3 * batch::parallel_min_elements) == 2);  // not 3: one thread would take two
+  CHECK(count(5 * batch::parallel_min_elements) == 4);
+  CHECK(count(100 * batch::parallel_min_elements) == 2 * batch::pieces_per_thread);
 }
 
 #if defined(__unix__)

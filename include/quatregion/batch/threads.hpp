@@ -57,6 +57,13 @@ namespace quatregion::batch {
 /// more than the half of a quaternion -> Euler span it would take over).
 inline constexpr std::size_t parallel_min_elements = std::size_t(1) << 15;
 
+/// A threaded call cuts its span into this many pieces per thread (fewer, the same number
+/// for every thread, where pieces would fall below parallel_min_elements), which the threads
+/// claim in turn: a thread that the host slows (another process on its core, a VM's stolen
+/// time) takes fewer pieces instead of holding the whole call back, at the cost of one claim
+/// per piece on a quiet machine (measured in docs/benchmarks.md, sixth pass).
+inline constexpr unsigned pieces_per_thread = 4;
+
 /// Largest thread count accepted (larger requests are clipped).
 inline constexpr unsigned max_threads = 256;
 
@@ -157,9 +164,11 @@ class batch_pool {
     return p;
   }
 
-  /// Runs fn over [0, n) cut into `parts` pieces at multiples of 64, the caller taking the
-  /// first piece. @return false (nothing run) if the pool is busy with another caller.
-  bool run(task_fn fn, const void* ctx, std::size_t n, unsigned parts) noexcept {
+  /// Runs fn over [0, n) cut into `parts` pieces at multiples of 64 on `threads` threads (the
+  /// caller and threads - 1 workers), the caller taking the first piece and every thread
+  /// claiming the next free one when it is done. @return false (nothing run) if the pool is
+  /// busy with another caller.
+  bool run(task_fn fn, const void* ctx, std::size_t n, unsigned threads, unsigned parts) noexcept {
 #if defined(QUATREGION_BATCH_HAVE_GETPID)
     // A child of fork() (e.g. Python multiprocessing) inherits the pool object but not its
     // threads: it runs serially rather than wait for workers that do not exist.
@@ -173,20 +182,23 @@ class batch_pool {
     }
     {
       std::lock_guard<std::mutex> lk(m_);
-      while (workers_.size() + 1 < parts) {
+      while (workers_.size() + 1 < threads) {
         workers_.emplace_back([this] { work(); });
       }
       fn_ = fn;
       ctx_ = ctx;
       n_ = n;
       parts_ = parts;
+      threads_ = threads;
       done_ = 0;
       ++generation_;
-      ticket_.store(((generation_ & 0xFFFFFFFFULL) << 32) | 1U, std::memory_order_relaxed);
+      const unsigned long long tag = (generation_ & 0xFFFFFFFFULL) << 32;
+      ticket_.store(tag | 1U, std::memory_order_relaxed);
+      seats_.store(tag, std::memory_order_relaxed);
     }
     wake_.notify_all();
     run_piece(0);
-    for (unsigned p; claim(generation_, parts, p);) {
+    for (unsigned p; claim(ticket_, generation_, parts, p);) {
       run_piece(p);
       finish_piece();
     }
@@ -229,16 +241,19 @@ class batch_pool {
     }
   }
 
-  /// Takes the next piece of call `gen` (a worker that woke late for an earlier call cannot
-  /// take a piece of a later one: the ticket carries the call's generation).
-  bool claim(unsigned long long gen, unsigned parts, unsigned& piece) noexcept {
-    unsigned long long t = ticket_.load(std::memory_order_relaxed);
+  /// Takes the next number below `limit` from a generation-tagged counter (generation << 32 |
+  /// next): the pieces of call `gen` from ticket_, its worker seats from seats_. A worker that
+  /// woke late for an earlier call takes nothing of a later one: the counter carries the
+  /// call's generation.
+  static bool claim(std::atomic<unsigned long long>& counter, unsigned long long gen,
+                    unsigned limit, unsigned& taken) noexcept {
+    unsigned long long t = counter.load(std::memory_order_relaxed);
     for (;;) {
-      if ((t >> 32) != (gen & 0xFFFFFFFFULL) || (t & 0xFFFFFFFFULL) >= parts) {
+      if ((t >> 32) != (gen & 0xFFFFFFFFULL) || (t & 0xFFFFFFFFULL) >= limit) {
         return false;
       }
-      if (ticket_.compare_exchange_weak(t, t + 1, std::memory_order_relaxed)) {
-        piece = static_cast<unsigned>(t & 0xFFFFFFFFULL);
+      if (counter.compare_exchange_weak(t, t + 1, std::memory_order_relaxed)) {
+        taken = static_cast<unsigned>(t & 0xFFFFFFFFULL);
         return true;
       }
     }
@@ -255,10 +270,15 @@ class batch_pool {
       }
       seen = generation_;
       const unsigned parts = parts_;
+      const unsigned seats = threads_ - 1;
       lk.unlock();
-      for (unsigned p; claim(seen, parts, p);) {
-        run_piece(p);
-        finish_piece();
+      // Only threads - 1 workers join a call (the pool may hold more, from an earlier call
+      // that asked for more threads): a worker without a seat claims no piece.
+      if (unsigned seat = 0; claim(seats_, seen, seats, seat)) {
+        for (unsigned p; claim(ticket_, seen, parts, p);) {
+          run_piece(p);
+          finish_piece();
+        }
       }
       lk.lock();
     }
@@ -273,7 +293,9 @@ class batch_pool {
   const void* ctx_ = nullptr;
   std::size_t n_ = 0;
   unsigned parts_ = 1;
+  unsigned threads_ = 1;  // of the current call: the caller and threads_ - 1 workers
   std::atomic<unsigned long long> ticket_{0};  // generation << 32 | next piece
+  std::atomic<unsigned long long> seats_{0};   // generation << 32 | workers seated so far
   unsigned done_ = 0;  // pieces finished by workers or by the caller after the first
   unsigned long long generation_ = 0;
   bool stop_ = false;
@@ -292,16 +314,22 @@ inline void batch_parallel(std::size_t n, const F& f) noexcept {
     return;
   }
   const unsigned want = batch::num_threads();
-  std::size_t parts = n / batch::parallel_min_elements;
-  parts = parts < want ? parts : want;
-  if (parts <= 1 || batch::detail_threads::in_worker()) {
+  const std::size_t most = n / batch::parallel_min_elements;  // pieces of at least the minimum
+  const std::size_t threads = most < want ? most : want;
+  if (threads <= 1 || batch::detail_threads::in_worker()) {
     f(std::size_t(0), n);
     return;
   }
+  // The same number of pieces for every thread (3 pieces on 2 threads would end a quiet call
+  // at 2/3 of the span instead of 1/2).
+  const std::size_t per =
+      most / threads < batch::pieces_per_thread ? most / threads : batch::pieces_per_thread;
+  const std::size_t parts = threads * per;
   const auto trampoline = [](const void* ctx, std::size_t b, std::size_t e) noexcept {
     (*static_cast<const F*>(ctx))(b, e);
   };
-  if (!batch_pool::instance().run(trampoline, &f, n, static_cast<unsigned>(parts))) {
+  if (!batch_pool::instance().run(trampoline, &f, n, static_cast<unsigned>(threads),
+                                  static_cast<unsigned>(parts))) {
     f(std::size_t(0), n);
   }
 #endif
