@@ -23,6 +23,40 @@
 
 namespace quatregion {
 
+namespace detail::compensated {
+
+/// An unevaluated sum hi + lo (|lo| <= ulp(hi) / 2 after add()): the error-free sums and
+/// products that command_schedule and body_roll_sum carry their cancelling parts in.
+template <real_scalar T>
+struct pair {
+  T hi{0};
+  T lo{0};
+};
+/// s + err == a + b exactly (Knuth's two-sum; err is the rounding error of a + b).
+template <real_scalar T>
+[[nodiscard]] pair<T> two_sum(T a, T b) noexcept {
+  const T s = a + b;
+  const T bb = s - a;
+  return {s, (a - (s - bb)) + (b - bb)};
+}
+/// p + err == a * b exactly (fma).
+template <real_scalar T>
+[[nodiscard]] pair<T> two_prod(T a, T b) noexcept {
+  const T p = a * b;
+  return {p, std::fma(a, b, -p)};
+}
+template <real_scalar T>
+[[nodiscard]] pair<T> negate(const pair<T>& a) noexcept {
+  return {-a.hi, -a.lo};
+}
+template <real_scalar T>
+[[nodiscard]] pair<T> add(const pair<T>& a, const pair<T>& b) noexcept {
+  const pair<T> s = two_sum(a.hi, b.hi);
+  return two_sum(s.hi, s.lo + (a.lo + b.lo));
+}
+
+}  // namespace detail::compensated
+
 // --- commands -----------------------------------------------------------------------------------
 
 /// The frame a rotation command is about: the moving body axes or the fixed inertial axes.
@@ -93,9 +127,9 @@ class command_schedule {
       int count[2][3]{};
     };
     const auto neumaier = [](T& sum, T& comp, T x) noexcept {
-      const T t = sum + x;
-      comp += std::fabs(sum) >= std::fabs(x) ? (sum - t) + x : (x - t) + sum;
-      sum = t;
+      const detail::compensated::pair<T> s = detail::compensated::two_sum(sum, x);
+      sum = s.hi;
+      comp += s.lo;
     };
     std::vector<delta> d(nb + 1);
     for (const auto& c : cmds) {
@@ -223,7 +257,7 @@ class body_roll_sum {
         steps_.push_back({c.t_start, c.angle});
       } else {
         const T rate = c.angle / (c.t_end - c.t_start);
-        const pair rate_t0 = two_prod(rate, c.t_start);
+        const pair rate_t0 = detail::compensated::two_prod(rate, c.t_start);
         starts_.push_back({c.t_start, rate, rate_t0});
         ends_.push_back({c.t_end, rate, rate_t0, c.angle});
       }
@@ -266,7 +300,7 @@ class body_roll_sum {
       const pair rate = add(s_rate, negate(e_rate));
       const pair rate_t0 = add(s_rate_t0, negate(e_rate_t0));
       // t * rate as a pair: the exact product of the high part plus t times the low part.
-      pair t_rate = two_prod(t, rate.hi);
+      pair t_rate = detail::compensated::two_prod(t, rate.hi);
       t_rate.lo += t * rate.lo;
       const pair running = add(t_rate, negate(rate_t0));
       sum += running.hi + running.lo;
@@ -286,25 +320,9 @@ class body_roll_sum {
     T angle;
     T sum_angle{0};
   };
-  /// An unevaluated sum hi + lo (|lo| <= ulp(hi) / 2 after add()).
-  struct pair {
-    T hi{0};
-    T lo{0};
-  };
-  [[nodiscard]] static pair two_sum(T a, T b) noexcept {
-    const T s = a + b;
-    const T bb = s - a;
-    return {s, (a - (s - bb)) + (b - bb)};
-  }
-  [[nodiscard]] static pair two_prod(T a, T b) noexcept {
-    const T p = a * b;
-    return {p, std::fma(a, b, -p)};
-  }
-  [[nodiscard]] static pair negate(const pair& a) noexcept { return {-a.hi, -a.lo}; }
-  [[nodiscard]] static pair add(const pair& a, const pair& b) noexcept {
-    const pair s = two_sum(a.hi, b.hi);
-    return two_sum(s.hi, s.lo + (a.lo + b.lo));
-  }
+  // add() and negate() of pairs are found by argument-dependent lookup (detail::compensated).
+  using pair = detail::compensated::pair<T>;
+
   struct start_entry {
     T t;
     T rate;
