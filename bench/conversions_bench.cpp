@@ -5,9 +5,14 @@
 //         batch (quatregion::batch, runtime-dispatched SIMD), fastmath (the plain scalar loop
 //         compiled with -ffast-math, fastmath_loop.cpp)
 //         batch_xyzw (the same batch call on scalar-last quaternion_xyzw records),
+//         copy (quat <-> matrix only: the same records read and written with no arithmetic,
+//         the memory floor of these rows),
 //         batch_mt (the batch call on every core, batch::num_threads(); the batch rows run on
 //         one thread, batch::thread_limit(1))
 //   N: 4096 (cache resident) and 1000000, 10000000 for the threading rows. Items = conversions.
+// Every output is written once before the timed loop (Eigen's matrices and vectors would
+// otherwise leave a fresh vector's pages unmapped): with --benchmark_min_time=0.05 an N = 1e6
+// row runs one or two iterations, and the page faults of the first swung its ratios 0.4-2.6x.
 // Rotating vectors: BM_rotate/<impl>/<type>/<N>, impl one of
 //   scalar (rotate(q, v) per vector), eigen (Eigen's q * v per vector), eigen_matrix (Eigen's
 //   best route for one rotation: R = q.toRotationMatrix() once, then R * V on the 3 x N map),
@@ -17,6 +22,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cstring>
 #include <map>
 #include <quatregion/batch.hpp>
 #include <random>
@@ -178,7 +184,7 @@ void register_layout_and_threads() {
                                [](benchmark::State& s) {
                                  const auto n = static_cast<std::size_t>(s.range(0));
                                  const auto& q = quats_xyzw<T>(n);
-                                 std::vector<qr::matrix3<T>> out(n);
+                                 std::vector<qr::matrix3<T>> out(n, qr::matrix3<T>::Zero());
                                  const qr::batch::thread_limit one(1);
                                  finish(s, n, [&] {
                                    qr::batch::to_matrix(std::span(q), out);
@@ -238,7 +244,7 @@ void register_layout_and_threads() {
                                [](benchmark::State& s) {
                                  const auto n = static_cast<std::size_t>(s.range(0));
                                  const auto& q = quats<T>(n);
-                                 std::vector<qr::matrix3<T>> out(n);
+                                 std::vector<qr::matrix3<T>> out(n, qr::matrix3<T>::Zero());
                                  finish(s, n, [&] {
                                    qr::batch::to_matrix(q, out);
                                    benchmark::DoNotOptimize(out.data());
@@ -274,7 +280,7 @@ void register_rotate() {
     const auto n = static_cast<std::size_t>(s.range(0));
     const auto& v = vectors<T>(n);
     const qr::quaternion<T> q = quats<T>(16)[3];
-    std::vector<V3> out(n);
+    std::vector<V3> out(n, V3::Zero());
     finish(s, n, [&] {
       for (std::size_t i = 0; i < n; ++i) out[i] = qr::rotate(q, v[i]);
       benchmark::DoNotOptimize(out.data());
@@ -284,7 +290,7 @@ void register_rotate() {
     const auto n = static_cast<std::size_t>(s.range(0));
     const auto& v = vectors<T>(n);
     const equat<T> q = qr::to_eigen(quats<T>(16)[3]);
-    std::vector<V3> out(n);
+    std::vector<V3> out(n, V3::Zero());
     finish(s, n, [&] {
       for (std::size_t i = 0; i < n; ++i) out[i] = q * v[i];
       benchmark::DoNotOptimize(out.data());
@@ -294,7 +300,7 @@ void register_rotate() {
     const auto n = static_cast<std::size_t>(s.range(0));
     const auto& v = vectors<T>(n);
     const equat<T> q = qr::to_eigen(quats<T>(16)[3]);
-    std::vector<V3> out(n);
+    std::vector<V3> out(n, V3::Zero());
     using Map = Eigen::Map<Eigen::Matrix<T, 3, Eigen::Dynamic>>;
     using CMap = Eigen::Map<const Eigen::Matrix<T, 3, Eigen::Dynamic>>;
     finish(s, n, [&] {
@@ -308,7 +314,7 @@ void register_rotate() {
     const auto n = static_cast<std::size_t>(s.range(0));
     const auto& v = vectors<T>(n);
     const qr::quaternion<T> q = quats<T>(16)[3];
-    std::vector<V3> out(n);
+    std::vector<V3> out(n, V3::Zero());
     const qr::batch::thread_limit one(1);
     finish(s, n, [&] {
       qr::batch::rotate(q, std::span(v), std::span(out));
@@ -319,7 +325,7 @@ void register_rotate() {
     const auto n = static_cast<std::size_t>(s.range(0));
     const auto& v = vectors<T>(n);
     const auto& q = quats<T>(n);
-    std::vector<V3> out(n);
+    std::vector<V3> out(n, V3::Zero());
     finish(s, n, [&] {
       for (std::size_t i = 0; i < n; ++i) out[i] = qr::rotate(q[i], v[i]);
       benchmark::DoNotOptimize(out.data());
@@ -331,7 +337,7 @@ void register_rotate() {
     const auto& q = quats<T>(n);
     std::vector<equat<T>> eq(n);
     for (std::size_t i = 0; i < n; ++i) eq[i] = qr::to_eigen(q[i]);
-    std::vector<V3> out(n);
+    std::vector<V3> out(n, V3::Zero());
     finish(s, n, [&] {
       for (std::size_t i = 0; i < n; ++i) out[i] = eq[i] * v[i];
       benchmark::DoNotOptimize(out.data());
@@ -341,7 +347,7 @@ void register_rotate() {
     const auto n = static_cast<std::size_t>(s.range(0));
     const auto& v = vectors<T>(n);
     const auto& q = quats<T>(n);
-    std::vector<V3> out(n);
+    std::vector<V3> out(n, V3::Zero());
     const qr::batch::thread_limit one(1);
     finish(s, n, [&] {
       qr::batch::rotate(std::span(q), std::span(v), std::span(out));
@@ -406,19 +412,19 @@ void register_type() {
         ->Arg(4096)
         ->Arg(1000000);
     if (conv.intrinsic()) {
-      benchmark::RegisterBenchmark(("BM_quat2euler/eigen/" + ty + "/" + seq).c_str(),
-                                   [a0, a1, a2](benchmark::State& s) {
-                                     const auto n = static_cast<std::size_t>(s.range(0));
-                                     const auto& q = quats<T>(n);
-                                     std::vector<Eigen::Matrix<T, 3, 1>> out(n);
-                                     finish(s, n, [&] {
-                                       for (std::size_t i = 0; i < n; ++i) {
-                                         out[i] = qr::to_eigen(q[i]).toRotationMatrix().eulerAngles(
-                                             a0, a1, a2);
-                                       }
-                                       benchmark::DoNotOptimize(out.data());
-                                     });
-                                   })
+      benchmark::RegisterBenchmark(
+          ("BM_quat2euler/eigen/" + ty + "/" + seq).c_str(),
+          [a0, a1, a2](benchmark::State& s) {
+            const auto n = static_cast<std::size_t>(s.range(0));
+            const auto& q = quats<T>(n);
+            std::vector<Eigen::Matrix<T, 3, 1>> out(n, Eigen::Matrix<T, 3, 1>::Zero());
+            finish(s, n, [&] {
+              for (std::size_t i = 0; i < n; ++i) {
+                out[i] = qr::to_eigen(q[i]).toRotationMatrix().eulerAngles(a0, a1, a2);
+              }
+              benchmark::DoNotOptimize(out.data());
+            });
+          })
           ->Arg(4096)
           ->Arg(1000000);
       benchmark::RegisterBenchmark(("BM_euler2quat/eigen/" + ty + "/" + seq).c_str(),
@@ -472,7 +478,7 @@ void register_type() {
                                [](benchmark::State& s) {
                                  const auto n = static_cast<std::size_t>(s.range(0));
                                  const auto& q = quats<T>(n);
-                                 std::vector<qr::matrix3<T>> out(n);
+                                 std::vector<qr::matrix3<T>> out(n, qr::matrix3<T>::Zero());
                                  const qr::batch::thread_limit one(1);
                                  finish(s, n, [&] {
                                    qr::batch::to_matrix(q, out);
@@ -485,7 +491,7 @@ void register_type() {
                                [](benchmark::State& s) {
                                  const auto n = static_cast<std::size_t>(s.range(0));
                                  const auto& q = quats<T>(n);
-                                 std::vector<qr::matrix3<T>> out(n);
+                                 std::vector<qr::matrix3<T>> out(n, qr::matrix3<T>::Zero());
                                  finish(s, n, [&] {
                                    for (std::size_t i = 0; i < n; ++i) out[i] = qr::to_matrix(q[i]);
                                    benchmark::DoNotOptimize(out.data());
@@ -497,7 +503,7 @@ void register_type() {
                                [](benchmark::State& s) {
                                  const auto n = static_cast<std::size_t>(s.range(0));
                                  const auto& q = quats<T>(n);
-                                 std::vector<qr::matrix3<T>> out(n);
+                                 std::vector<qr::matrix3<T>> out(n, qr::matrix3<T>::Zero());
                                  finish(s, n, [&] {
                                    for (std::size_t i = 0; i < n; ++i)
                                      out[i] = qr::to_eigen(q[i]).toRotationMatrix();
@@ -539,6 +545,45 @@ void register_type() {
                                  std::vector<equat<T>> out(n);
                                  finish(s, n, [&] {
                                    for (std::size_t i = 0; i < n; ++i) out[i] = equat<T>(m[i]);
+                                   benchmark::DoNotOptimize(out.data());
+                                 });
+                               })
+      ->Arg(4096)
+      ->Arg(1000000);
+  // The memory floor of the matrix rows: the same records read and written, no arithmetic
+  // (a 4-scalar record copied into the 9 scalars of a matrix, and back), so that
+  // copy/batch says how close the batch call gets to moving its bytes.
+  benchmark::RegisterBenchmark(("BM_quat2matrix/copy/" + ty).c_str(),
+                               [](benchmark::State& s) {
+                                 const auto n = static_cast<std::size_t>(s.range(0));
+                                 const auto& q = quats<T>(n);
+                                 std::vector<qr::matrix3<T>> out(n, qr::matrix3<T>::Zero());
+                                 finish(s, n, [&] {
+                                   for (std::size_t i = 0; i < n; ++i) {
+                                     // two 4-scalar moves and one scalar, as the kernels
+                                     // store (a scalar loop is vectorised worse by GCC)
+                                     T* d = out[i].data();
+                                     std::memcpy(d, &q[i], 4 * sizeof(T));
+                                     std::memcpy(d + 4, &q[i], 4 * sizeof(T));
+                                     d[8] = q[i].w;
+                                   }
+                                   benchmark::DoNotOptimize(out.data());
+                                 });
+                               })
+      ->Arg(4096)
+      ->Arg(1000000);
+  benchmark::RegisterBenchmark(("BM_matrix2quat/copy/" + ty).c_str(),
+                               [](benchmark::State& s) {
+                                 const auto n = static_cast<std::size_t>(s.range(0));
+                                 const auto& m = matrices<T>(n);
+                                 std::vector<qr::quaternion<T>> out(n);
+                                 finish(s, n, [&] {
+                                   for (std::size_t i = 0; i < n; ++i) {
+                                     const T* a = m[i].data();
+                                     // every scalar of the record is read
+                                     out[i] = qr::quaternion<T>::wxyz(
+                                         a[0] + a[4], a[1] + a[5], a[2] + a[6], a[3] + a[7] + a[8]);
+                                   }
                                    benchmark::DoNotOptimize(out.data());
                                  });
                                })

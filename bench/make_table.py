@@ -7,8 +7,11 @@ Median ns per conversion (real time / N) of every BM_<conversion>/<impl>/<type>[
 row; with repetitions the `_median` aggregates are used, otherwise the single runs. Ratios
 are same-run: eigen/batch and scalar/batch (how many times faster batch is), and
 fastmath/batch; xyzw/batch (scalar-last over scalar-first, 1.0 = same speed) and batch/mt
-(speed-up of the threaded call). A second table gives BM_rotate rows: Eigen's best route
-against batch, for one rotation and for vector i by quaternion i. The header names the machine (CPU model from /proc/cpuinfo when the JSON
+(speed-up of the threaded call). A second table puts the matrix rows beside their memory
+floor (the `copy` rows: the same records read and written with no arithmetic): copy/batch
+(1.00 = the batch call runs at the floor) and eigen/copy (the most any kernel could be ahead
+of Eigen). A third gives BM_rotate rows: Eigen's best route against batch, for one rotation
+and for vector i by quaternion i. The header names the machine (CPU model from /proc/cpuinfo when the JSON
 came from this machine, else the JSON's host name), the compiler and the flags.
 """
 import argparse
@@ -86,6 +89,15 @@ def main():
         e, s, fm, bt, xy, mt, a2 = (r.get(i) for i in ("eigen", "scalar", "fastmath", "batch", "batch_xyzw", "batch_mt", "batch_avx2"))
         print(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]} | {fmt(e)} | {fmt(s)} | {fmt(fm)} | {fmt(bt)} | "
               f"{ratio(e, bt)} | {ratio(s, bt)} | {ratio(fm, bt)} | {fmt(xy)} | {ratio2(xy, bt)} | {fmt(mt)} | {ratio2(bt, mt)} | {fmt(a2)} |")
+    floor = sorted((k for k in rows if "copy" in rows[k]), key=lambda k: (order.get(k[0], 9), k[1], k[3]))
+    if floor:
+        print()
+        print("| memory floor | type | N | copy ns | batch ns | eigen ns | copy/batch | eigen/copy (the most any kernel can be ahead of Eigen) |")
+        print("|---|---|---:|---:|---:|---:|---:|---:|")
+        for key in floor:
+            r = rows[key]
+            cp, bt, e = r.get("copy"), r.get("batch"), r.get("eigen")
+            print(f"| {key[0]} | {key[1]} | {key[3]} | {fmt(cp)} | {fmt(bt)} | {fmt(e)} | {ratio2(cp, bt)} | {ratio(e, cp)} |")
     rot = {k: v for k, v in rows.items() if k[0] == "rotate"}
     if rot:
         print()
