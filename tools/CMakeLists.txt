@@ -6,3 +6,6 @@ foreach(src IN LISTS QUATREGION_TOOL_SOURCES)
   add_executable(${name} "${src}")
   target_link_libraries(${name} PRIVATE quatregion::quatregion quatregion_dev_flags)
 endforeach()
+# thread_pieces times the batch kernels themselves, so it takes the dispatched SIMD component
+# where the build has one (as the CLI does).
+target_link_libraries(thread_pieces PRIVATE $<TARGET_NAME_IF_EXISTS:quatregion_batch>)
