@@ -20,8 +20,13 @@ runs (docs/benchmarks.md); absolute times vary 10-30 % between runs there, the r
 Baselines are kept per batch SIMD level (the run's `quatregion_simd_level` context: avx512,
 avx2, ...): which ratios a kernel reaches depends on the instruction set far more than on the
 noise (an AVX2 quat -> Euler is ~8x Eigen where AVX-512 is ~12x), so a run is compared with
-the baseline recorded on its own level; --write replaces that level's entry only. A level with
-no baseline is reported and not gated (exit 0), with the command that records one.
+the baseline recorded on its own level. Within a level the CPU matters as much: a Zen 1 core
+splits every 256-bit operation in two, so its AVX2 ratios against Eigen are about half of a
+Zen 3's (docs/benchmarks.md). So a baseline recorded on the run's own CPU ("machines", keyed
+by level and the `quatregion_cpu` context, "<vendor> family <F> model <M>") comes first, then
+the level's ("levels"). --write records the run's CPU entry, and the level's too where the
+level has none. A level with no baseline is reported and not gated (exit 0), with the command
+that records one.
 Prints the table (baseline beside current) and exits 1 on a regression, 2 on bad input.
 """
 import argparse
@@ -79,6 +84,23 @@ def cpu_of(ctx):
     return cpu_model() or ctx.get("host_name", "?")
 
 
+def cpu_id(ctx):
+    """The run's "<vendor> family <F> model <M>" (bench_main.cpp's context), else this machine's."""
+    if ctx.get("quatregion_cpu"):
+        return ctx["quatregion_cpu"]
+    info = {}
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                k, _, v = line.partition(":")
+                info.setdefault(k.strip(), v.strip())
+    except OSError:
+        return "unknown"
+    if not info.get("vendor_id"):
+        return "unknown"
+    return f"{info['vendor_id']} family {info.get('cpu family', '?')} model {info.get('model', '?')}"
+
+
 def ratios(rows):
     out = {}
     for key, r in rows.items():
@@ -117,6 +139,7 @@ def main():
         return 0
     current = {k: statistics.median([r[k] for r in runs if k in r]) for k in runs[0]}
     level = ctx.get("quatregion_simd_level", "unknown")
+    machine_key = f"{level} {cpu_id(ctx)}"
     if args.write:
         try:
             with open(args.write) as f:
@@ -125,25 +148,35 @@ def main():
             doc = {}
         bands = DEFAULT_BANDS if args.band is None else {"default": args.band}
         doc["note"] = ("same-run ratios of quatregion_bench (time of the first impl / time of the "
-                       "second), one baseline per batch SIMD level; refresh a level on purpose with "
-                       ".ci/bench.sh BUILD_DIR --refresh on a machine of that level")
+                       "second): one baseline per CPU (machines, keyed by batch SIMD level and "
+                       "CPU family/model) where recorded, else per level (levels); refresh on "
+                       "purpose with .ci/bench.sh BUILD_DIR --refresh on a machine of that kind")
         doc["bands"] = bands
-        doc.setdefault("levels", {})[level] = {
-            "machine": f"{cpu_of(ctx)}, {ctx.get('num_cpus', '?')} CPUs, load {ctx.get('load_avg', '?')}, "
-                       f"{ctx.get('date', '?')}",
+        entry = {
+            "machine": f"{cpu_of(ctx)} ({cpu_id(ctx)}), {ctx.get('num_cpus', '?')} CPUs, "
+                       f"load {ctx.get('load_avg', '?')}, {ctx.get('date', '?')}",
             "ratios": {k: round(v, 4) for k, v in sorted(current.items())},
         }
+        doc.setdefault("machines", {})[machine_key] = entry
+        wrote = [f"machines[{machine_key!r}]"]
+        if level not in doc.setdefault("levels", {}):
+            doc["levels"][level] = entry
+            wrote.append(f"levels[{level!r}]")
         with open(args.write, "w") as f:
             json.dump(doc, f, indent=1, sort_keys=False)
             f.write("\n")
-        print(f"wrote {len(current)} baseline ratios for SIMD level {level} to {args.write} "
-              f"(bands {bands}; other levels kept: {sorted(set(doc['levels']) - {level})})")
+        print(f"wrote {len(current)} baseline ratios to {args.write}: {' and '.join(wrote)} "
+              f"(bands {bands}; other entries kept)")
         return 0
 
     with open(args.baseline) as f:
         doc = json.load(f)
     bands = {"default": args.band} if args.band is not None else doc.get("bands", DEFAULT_BANDS)
-    base = doc.get("levels", {}).get(level)
+    base = doc.get("machines", {}).get(machine_key)
+    which = f"CPU {machine_key!r}"
+    if base is None:
+        base = doc.get("levels", {}).get(level)
+        which = f"SIMD level {level} (no baseline for CPU {machine_key!r})"
     if base is None:
         print(f"check_ratios: no baseline for batch SIMD level {level!r} in {args.baseline} "
               f"(it has: {', '.join(sorted(doc.get('levels', {}))) or 'none'}); this run is not gated.")
@@ -159,8 +192,8 @@ def main():
 
     failed = []
     missing = []
-    print(f"Ratios (how many times faster the second impl is), baseline {args.baseline}, SIMD level "
-          f"{level} (recorded on {base.get('machine', '?')}); a row fails below baseline x (1 - band), "
+    print(f"Ratios (how many times faster the second impl is), baseline {args.baseline}, "
+          f"{which} (recorded on {base.get('machine', '?')}); a row fails below baseline x (1 - band), "
           f"noise bands by N: {bands}\n")
     print("| row | ratio | baseline | current | current/baseline | band | |")
     print("|---|---|---:|---:|---:|---:|---|")
@@ -182,7 +215,7 @@ def main():
         print(f"check_ratios: {len(failed)} ratio(s) fell by more than their band, "
               f"{len(missing)} missing from the run.")
         print("If the change is intended (a deliberate trade, a new baseline machine), refresh the "
-              f"baseline of level {level} on purpose:\n  .ci/bench.sh BUILD_DIR --refresh   (then commit "
+              f"baseline of {machine_key!r} on purpose:\n  .ci/bench.sh BUILD_DIR --refresh   (then commit "
               "bench/baseline_ratios.json)")
         return 1
     print(f"check_ratios: all {len(base['ratios'])} ratios within the band. "

@@ -108,6 +108,14 @@ if(Python3_FOUND AND CMAKE_BUILD_TYPE MATCHES "Rel" AND QUATREGION_BUILD_CLI)
             --build "${PROJECT_BINARY_DIR}" --check)
 endif()
 
+# The benchmark gate's baseline choice (by CPU, then by SIMD level) and its verdicts, on
+# synthetic runs (bench/check_ratios.py; no benchmark runs).
+if(Python3_FOUND)
+  add_test(NAME bench_gate_baselines
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/bench/check_ratios_test.py"
+            "${PROJECT_SOURCE_DIR}")
+endif()
+
 # The include graph follows docs/architecture.md: the core includes no wing, a wing only the core
 # and itself, io/ is the edge, nothing includes src/.
 add_test(NAME include_graph
