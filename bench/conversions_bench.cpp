@@ -125,6 +125,19 @@ void finish(benchmark::State& s, std::size_t n, F&& f) {
   s.SetItemsProcessed(static_cast<int64_t>(s.iterations()) * static_cast<int64_t>(n));
 }
 
+/// finish() after one untimed call, for the rows that compare thread counts: every batch_mt
+/// row and the one-thread N = 1e7 row beside it. At --benchmark_min_time=0.05 such a row is one
+/// call per repetition, and a first 2-thread call right after one-thread rows finds the second vCPU
+/// idle: on the development VM its pieces ran ~40 % slower for that one call
+/// (docs/benchmarks.md, sixth pass). A workload that converts 10^7 records at a time runs
+/// its calls back to back; the untimed call measures that steady state, for both rows alike.
+template <class F>
+void finish_warm(benchmark::State& s, std::size_t n, F&& f) {
+  f();
+  benchmark::ClobberMemory();
+  finish(s, n, f);
+}
+
 /// Scalar-last rows (batch_xyzw) beside the batch rows, and threaded rows (batch_mt).
 template <class T>
 void register_layout_and_threads() {
@@ -218,7 +231,7 @@ void register_layout_and_threads() {
           std::vector<qr::euler_status> st(n);
           const qr::batch::thread_limit lim(mt ? qr::batch::num_threads() : 1U);
           s.counters["threads"] = qr::batch::num_threads();
-          finish(s, n, [&] {
+          finish_warm(s, n, [&] {
             qr::batch::to_euler(q, zyx, out, st);
             benchmark::DoNotOptimize(out.data());
           });
@@ -233,7 +246,7 @@ void register_layout_and_threads() {
                                  std::vector<qr::euler_angles<T>> out(n);
                                  std::vector<qr::euler_status> st(n);
                                  s.counters["threads"] = qr::batch::num_threads();
-                                 finish(s, n, [&] {
+                                 finish_warm(s, n, [&] {
                                    qr::batch::to_euler(q, zyx, out, st);
                                    benchmark::DoNotOptimize(out.data());
                                  });
@@ -245,7 +258,7 @@ void register_layout_and_threads() {
                                  const auto n = static_cast<std::size_t>(s.range(0));
                                  const auto& q = quats<T>(n);
                                  std::vector<qr::matrix3<T>> out(n, qr::matrix3<T>::Zero());
-                                 finish(s, n, [&] {
+                                 finish_warm(s, n, [&] {
                                    qr::batch::to_matrix(q, out);
                                    benchmark::DoNotOptimize(out.data());
                                  });
@@ -257,7 +270,7 @@ void register_layout_and_threads() {
                                  const auto n = static_cast<std::size_t>(s.range(0));
                                  const auto& m = matrices<T>(n);
                                  std::vector<qr::quaternion<T>> out(n);
-                                 finish(s, n, [&] {
+                                 finish_warm(s, n, [&] {
                                    qr::batch::to_quaternion(m, out);
                                    benchmark::DoNotOptimize(out.data());
                                  });
