@@ -6,6 +6,8 @@ foreach(src IN LISTS QUATREGION_TOOL_SOURCES)
   add_executable(${name} "${src}")
   target_link_libraries(${name} PRIVATE quatregion::quatregion quatregion_dev_flags)
 endforeach()
-# thread_pieces times the batch kernels themselves, so it takes the dispatched SIMD component
-# where the build has one (as the CLI does).
-target_link_libraries(thread_pieces PRIVATE $<TARGET_NAME_IF_EXISTS:quatregion_batch>)
+# thread_pieces and simd_levels time the batch kernels themselves, so they take the dispatched
+# SIMD component where the build has one (as the CLI does).
+foreach(name IN ITEMS thread_pieces simd_levels)
+  target_link_libraries(${name} PRIVATE $<TARGET_NAME_IF_EXISTS:quatregion_batch>)
+endforeach()
