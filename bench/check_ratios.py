@@ -36,7 +36,7 @@ import statistics
 import sys
 from collections import defaultdict
 
-from make_table import cpu_model  # bench/ is the script's own folder, first on sys.path
+from make_table import cpu_model, cpuinfo  # bench/ is the script's own folder, first on sys.path
 
 NAME = re.compile(r"^BM_(?P<conv>[a-z0-9_]+?)/(?P<impl>[a-z_0-9]+)/(?P<type>f32|f64)(?:/(?P<seq>[A-Za-z]{3}))?/(?P<n>\d+)(?:/real_time)?$")
 
@@ -88,14 +88,7 @@ def cpu_id(ctx):
     """The run's "<vendor> family <F> model <M>" (bench_main.cpp's context), else this machine's."""
     if ctx.get("quatregion_cpu"):
         return ctx["quatregion_cpu"]
-    info = {}
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                k, _, v = line.partition(":")
-                info.setdefault(k.strip(), v.strip())
-    except OSError:
-        return "unknown"
+    info = cpuinfo()
     if not info.get("vendor_id"):
         return "unknown"
     return f"{info['vendor_id']} family {info.get('cpu family', '?')} model {info.get('model', '?')}"
@@ -139,7 +132,8 @@ def main():
         return 0
     current = {k: statistics.median([r[k] for r in runs if k in r]) for k in runs[0]}
     level = ctx.get("quatregion_simd_level", "unknown")
-    machine_key = f"{level} {cpu_id(ctx)}"
+    cpu = cpu_id(ctx)
+    machine_key = f"{level} {cpu}"
     if args.write:
         try:
             with open(args.write) as f:
@@ -153,7 +147,7 @@ def main():
                        "purpose with .ci/bench.sh BUILD_DIR --refresh on a machine of that kind")
         doc["bands"] = bands
         entry = {
-            "machine": f"{cpu_of(ctx)} ({cpu_id(ctx)}), {ctx.get('num_cpus', '?')} CPUs, "
+            "machine": f"{cpu_of(ctx)} ({cpu}), {ctx.get('num_cpus', '?')} CPUs, "
                        f"load {ctx.get('load_avg', '?')}, {ctx.get('date', '?')}",
             "ratios": {k: round(v, 4) for k, v in sorted(current.items())},
         }

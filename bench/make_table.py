@@ -24,15 +24,22 @@ from collections import defaultdict
 NAME = re.compile(r"^BM_(?P<conv>[a-z0-9]+)/(?P<impl>[a-z_0-9]+)/(?P<type>f32|f64)(?:/(?P<seq>[A-Za-z]{3}))?/(?P<n>\d+)(?:/real_time)?$")
 
 
-def cpu_model():
+def cpuinfo():
+    """The first processor's fields of /proc/cpuinfo ({} where there is none)."""
+    info = {}
     try:
         with open("/proc/cpuinfo") as f:
             for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
+                k, sep, v = line.partition(":")
+                if sep:
+                    info.setdefault(k.strip(), v.strip())
     except OSError:
         pass
-    return None
+    return info
+
+
+def cpu_model():
+    return cpuinfo().get("model name")
 
 
 def main():
