@@ -8,10 +8,13 @@
 //  - convert: invalid_input exactly for a non-finite angle; otherwise finite angles in range
 //    reproducing the rotation;
 //  - reduce_degrees: exact fmod (|r| < 360, same sign, a - r a multiple of 360 for moderate a);
-//  - batch::to_quaternion and batch::convert at every level agree with the scalar path.
+//  - batch::to_quaternion and batch::convert at every level agree with the scalar path: the
+//    same status, except where the scalar distance lies within 8 eps of a threshold (the
+//    batch distance within 8 eps of the scalar one decides there, by the same rule).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <quatregion/batch.hpp>
 #include <quatregion/constants.hpp>
 #include <quatregion/euler_angles.hpp>
@@ -68,7 +71,9 @@ void check_batch(const std::vector<euler_angles<T>>& e, euler_convention from,
     check(batch::convert(e, from, to, out, st, dist, {}, level) == n);
     for (std::size_t i = 0; i < n; ++i) {
       const euler_result<T> ref = convert(e[i], from, to);
-      check(st[i] == ref.status);
+      // Both paths go through a quaternion of the angles (libm's sin/cos here, xsimd's there),
+      // each within a few eps, so the distance agrees to a few eps (absolute).
+      fuzz::check_batch_status(st[i], dist[i], ref, T(8) * std::numeric_limits<T>::epsilon());
       if (!ref.ok()) {
         check(out[i] == euler_angles<T>{});
         check(std::isnan(dist[i]));

@@ -107,4 +107,38 @@ void check_euler_result(const quaternion<T>& q, euler_convention c, const euler_
   check(rotation_distance(to_quaternion(r.angles, c), q) <= rotation_bound<T>());
 }
 
+/// The status rule of to_euler applied to a distance (default thresholds).
+template <class T>
+euler_status status_of(T distance) noexcept {
+  const euler_options<T> opt{};
+  if (distance <= opt.singular_threshold) {
+    return euler_status::singular;
+  }
+  return distance < opt.near_threshold ? euler_status::near_singular : euler_status::regular;
+}
+
+/// A batch result's status and distance against the scalar path's result `ref`, as
+/// batch/api.hpp documents them: invalid exactly where ref is; the batch distance within `tol`
+/// (rad) of ref's and its status the rule applied to it; so the status differs from ref's only
+/// where ref's distance lies within `tol` of the threshold between the two statuses (two
+/// evaluations, each accurate to a few eps, can then fall on either side).
+template <class T>
+void check_batch_status(euler_status st, T dist, const euler_result<T>& ref, T tol) {
+  check((st == euler_status::invalid_input) == (ref.status == euler_status::invalid_input));
+  if (!ref.ok()) {
+    check(std::isnan(dist));
+    return;
+  }
+  check(std::isfinite(dist) && dist >= T(0));
+  check(std::fabs(dist - ref.distance) <= tol);
+  check(st == status_of(dist));
+  if (st != ref.status) {
+    const euler_options<T> opt{};
+    const bool at_singular = std::fabs(ref.distance - opt.singular_threshold) <= tol;
+    const bool at_near = std::fabs(ref.distance - opt.near_threshold) <= tol;
+    const bool lock_pair = (st == euler_status::singular) != (ref.status == euler_status::singular);
+    check(lock_pair ? at_singular : at_near);
+  }
+}
+
 }  // namespace quatregion::fuzz

@@ -48,7 +48,10 @@ def euler():
     out = [B(0, 0, 17) + b"".join(D(a, 0.5, -a) for a in big),
            B(0, 5, 5) + D(0, 1.5707963267948966, 0) + D(0, 0, 0) + D(3.141592653589793, 0, 0),
            B(0, 3, 20) + D(NAN, 0, 0) + D(0, INF, 0) + D(5e-324, 1e-310, -1e-170),
-           B(1, 9, 2) + F(1e30, -3.4e38, 1e-40) + F(1.5707964, 0, 0)]
+           B(1, 9, 2) + F(1e30, -3.4e38, 1e-40) + F(1.5707964, 0, 0),
+           # A CI finding (YZY -> XYZ, float): the scalar distance to the lock, 5.07e-7, lies
+           # 0.25 eps above the singular threshold and the batch's, 4.23e-7, below it.
+           B(1, 9, 0) + struct.pack("<3I", 0x3FC90FDB, 0xFE7F0001, 0x34F22ED6)]
     return out
 
 

@@ -10,10 +10,12 @@
 //    the true norm exceeds the largest finite value), normalized is unit, the matrix is a
 //    rotation equal to rotate() on the basis vectors;
 //  - batch::to_euler and batch::to_matrix at every dispatch level agree with the scalar path
-//    (same status; rotation and matrix within the bound).
+//    (distance within 8 eps, the same status except within 8 eps of a threshold; rotation and
+//    matrix within the bound).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <quatregion/batch.hpp>
 #include <quatregion/euler_angles.hpp>
 #include <quatregion/quaternion.hpp>
@@ -76,7 +78,7 @@ void check_batch(const std::vector<quaternion<T>>& q, euler_convention c) {
     std::vector<matrix3<T>> m(n);
     check(batch::to_matrix(q, m, level) == n);
     for (std::size_t i = 0; i < n; ++i) {
-      check(st[i] == ref[i].status);
+      fuzz::check_batch_status(st[i], dist[i], ref[i], T(8) * std::numeric_limits<T>::epsilon());
       euler_result<T> r;
       r.angles = out[i];
       r.status = st[i];

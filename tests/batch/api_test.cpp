@@ -1,11 +1,14 @@
 // Batch conversions (batch.hpp) against the scalar path, at every SIMD level the CPU and the
-// build support: same status for every element, angles and rotations within the bounds.
+// build support: the same status for every element (except where the scalar distance lies
+// within 8 eps of a threshold: the batch's own distance decides there), angles and rotations
+// within the bounds.
 #include <quatregion/batch.hpp>
 #if __has_include(<xsimd/xsimd.hpp>)
 #include <quatregion/batch/kernels.hpp>
 #define QUATREGION_TEST_KERNELS 1
 #endif
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -93,15 +96,21 @@ euler_result<T> expected(const quaternion<T>& q, euler_convention conv,
   return to_euler(q, conv, opt);
 }
 
-/// True if the scalar path's distance is within 8 ulp of one of the status thresholds.
+/// How far (rad) the batch's distance to the singularity may lie from the scalar path's: both
+/// are accurate to a few eps in absolute terms (to ~1 ulp of the quaternion's components).
+template <class T>
+constexpr T distance_tolerance = T(8) * std::numeric_limits<T>::epsilon();
+
+/// True if the scalar path's distance lies within distance_tolerance of one of the status
+/// thresholds, where the two evaluations may fall on either side of it.
 template <class T>
 bool at_threshold(const euler_result<T>& r, const euler_options<T>& opt) {
   if (r.status == euler_status::invalid_input) {
     return false;
   }
-  const T tol = T(8) * std::numeric_limits<T>::epsilon();
-  return std::fabs(r.distance - opt.singular_threshold) <= tol * opt.singular_threshold ||
-         std::fabs(r.distance - opt.near_threshold) <= tol * opt.near_threshold;
+  const T tol = distance_tolerance<T>;
+  return std::fabs(r.distance - opt.singular_threshold) <= tol ||
+         std::fabs(r.distance - opt.near_threshold) <= tol;
 }
 
 /// The status rule of to_euler applied to a distance.
@@ -111,6 +120,21 @@ euler_status status_of(T distance, const euler_options<T>& opt) {
     return euler_status::singular;
   }
   return distance < opt.near_threshold ? euler_status::near_singular : euler_status::regular;
+}
+
+/// The status of a batch Euler -> Euler (or quat -> Euler) element against the scalar result
+/// r: the same, except at a threshold, where the batch's own distance decides by the same rule.
+template <class T>
+void check_status(euler_status st, T dist, const euler_result<T>& r) {
+  const euler_options<T> opt{};
+  if (at_threshold(r, opt)) {
+    CHECK(st == status_of(dist, opt));
+  } else {
+    REQUIRE(st == r.status);
+  }
+  if (r.status != euler_status::invalid_input) {
+    CHECK(std::fabs(dist - r.distance) <= distance_tolerance<T>);
+  }
 }
 
 template <class T>
@@ -132,13 +156,9 @@ void check_quat2euler(const std::vector<quaternion<T>>& in, std::size_t offset,
     const euler_angles<T>& e = out[i + 1];
     INFO(to_string(conv) << " level " << batch::to_string(level) << " element " << i << " q = ("
                          << q[i].w << ", " << q[i].x << ", " << q[i].y << ", " << q[i].z << ")");
-    if (at_threshold(r, opt)) {
-      // The scalar distance lies within a few ulp of a threshold: the batch's own distance
-      // (a different, equally accurate evaluation) decides, by the same rule.
-      CHECK(st[i + 1] == status_of(dist[i + 1], opt));
-    } else {
-      REQUIRE(st[i + 1] == r.status);
-    }
+    // At a threshold the batch's own distance (a different, equally accurate evaluation)
+    // decides, by the same rule.
+    check_status(st[i + 1], dist[i + 1], r);
     if (r.status == euler_status::invalid_input) {
       CHECK(e == euler_angles<T>{});
       CHECK(std::isnan(dist[i + 1]));
@@ -154,7 +174,6 @@ void check_quat2euler(const std::vector<quaternion<T>>& in, std::size_t offset,
     if (r.status == euler_status::singular) {
       CHECK(e.third == T(0));
     }
-    CHECK(std::fabs(dist[i + 1] - r.distance) <= T(8) * std::numeric_limits<T>::epsilon());
   }
 }
 
@@ -341,7 +360,7 @@ TEMPLATE_TEST_CASE("batch Euler -> quat, Euler -> Euler, quat <-> matrix equal t
         const euler_result<T> r = convert(e[i], conv, to);
         INFO(to_string(conv) << " -> " << to_string(to) << " level " << batch::to_string(level)
                              << " i " << i);
-        REQUIRE(st[i] == r.status);
+        check_status(st[i], dist[i], r);
         if (r.status == euler_status::invalid_input) {
           CHECK(c[i] == euler_angles<T>{});
           CHECK(std::isnan(dist[i]));
@@ -365,6 +384,35 @@ TEMPLATE_TEST_CASE("batch Euler -> quat, Euler -> Euler, quat <-> matrix equal t
         CHECK(std::fabs(back[i].z - qs.z) <= T(16) * eps);
         CHECK(rotation_distance(back[i], q[i]) <= T(8) * rotation_bound<T>());
       }
+    }
+  }
+}
+
+TEST_CASE("batch Euler -> Euler at the float lock threshold: the batch's distance decides",
+          "[batch]") {
+  // A CI fuzz finding (fuzz/corpus/euler/seed_04): through the scalar path's quaternion (libm
+  // sin/cos) the distance to the lock is 5.07e-7, 0.25 eps above the float singular threshold
+  // (4 eps = 4.77e-7): near_singular; through the kernels' (xsimd sincos) it is 4.23e-7:
+  // singular. Both are right to an eps; each status must follow its own distance.
+  const euler_convention from{euler_sequence::yzy, rotation_frame::intrinsic};
+  const euler_convention to{euler_sequence::xyz, rotation_frame::intrinsic};
+  const std::vector<euler_angles<float>> e{{std::bit_cast<float>(0x3FC90FDBU),
+                                            std::bit_cast<float>(0xFE7F0001U),
+                                            std::bit_cast<float>(0x34F22ED6U)}};
+  const euler_result<float> r = convert(e[0], from, to);
+  REQUIRE(r.status == euler_status::near_singular);
+  REQUIRE(at_threshold(r, euler_options<float>{}));
+  for (simd_level level : all_levels) {
+    INFO("level " << batch::to_string(level));
+    std::vector<euler_angles<float>> out(1);
+    std::vector<euler_status> st(1);
+    std::vector<float> dist(1);
+    REQUIRE(batch::convert(e, from, to, out, st, dist, {}, level) == 1);
+    check_status(st[0], dist[0], r);
+    CHECK(rotation_distance(to_quaternion(out[0], to), to_quaternion(e[0], from)) <=
+          rotation_bound<float>());
+    if (st[0] == euler_status::singular) {
+      CHECK(out[0].third == 0.0F);
     }
   }
 }

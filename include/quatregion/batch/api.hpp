@@ -9,8 +9,10 @@
 /// the numbers agree to the scalar path's accuracy (double: angles within 4e-15 rad away
 /// from singularities, rotation within 1e-14 rad everywhere; float: rotation within 2e-6 rad).
 /// A status can differ from the scalar one only where the distance to the singularity lies
-/// within a few ulp of a threshold (both evaluations are accurate to ~1 ulp); the batch's own
-/// distance output then agrees with its status.
+/// within a few eps (rad, absolute: the accuracy of either evaluation, ~1 ulp of the
+/// quaternion's components) of a threshold; the batch's own distance output then agrees with
+/// its status. (Euler -> Euler, float: 5.07e-7 rad through libm's sin/cos, 4.23e-7 through
+/// the kernels', either side of the 4.77e-7 singular threshold; tests/batch/api_test.cpp.)
 /// The kernels (batch/kernels/, xsimd 8.1) are the scalar algorithms without
 /// branches: Bernardes-Viollet direct method with the gimbal-lock branch as selects, each
 /// outer angle one atan2 of products (two in all) and the middle angle one arctangent, all
