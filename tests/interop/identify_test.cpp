@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <quatregion/interop/identify.hpp>
+#include <random>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,6 +27,57 @@ namespace {
 constexpr double pi = std::numbers::pi;
 double h_val() {
   return std::sqrt(0.5);
+}
+
+/// A random rotation at least 1e-3 rad from the rotations by 0 and by pi: there q and its
+/// conjugate (M and its transpose) are the same rotation, so active and passive printouts
+/// coincide and identify rightly reports more matches. (Drawn plainly, about one seed in 500
+/// gave a w within 3e-5 of 0 among the quaternion and matrix cases' 80 draws.)
+quaterniond generic_rotation(std::mt19937_64& g) {
+  for (;;) {
+    const quaterniond q = random_unit_quaternion<double>(g);
+    const double angle = 2.0 * std::atan2(std::hypot(q.x, q.y, q.z), std::fabs(q.w));
+    if (angle > 1e-3 && angle < pi - 1e-3) {
+      return q;
+    }
+  }
+}
+
+/// A random rotation whose angles in each of `convs` (read from `target(q)`) lie at least 1e-3
+/// rad from every multiple of pi/2: a zero angle, a lock or a half turn lets another
+/// convention or angle order print the same numbers within the tolerance, and then identify
+/// rightly reports several matches (seen for random rotations, a middle angle of 6e-8).
+template <class Target>
+quaterniond generic_for(std::mt19937_64& g, std::initializer_list<euler_convention> convs,
+                        Target target) {
+  const auto clear = [](double a) {
+    const double r = std::remainder(a, pi / 2);
+    return std::fabs(r) >= 1e-3;
+  };
+  for (;;) {
+    const quaterniond q = generic_rotation(g);
+    bool ok = true;
+    for (euler_convention c : convs) {
+      const euler_angles<double> e = to_euler(target(q), c).angles;
+      ok = ok && clear(e.first) && clear(e.second) && clear(e.third);
+    }
+    if (ok) {
+      return q;
+    }
+  }
+}
+
+/// The rotation that candidate c's reading makes of the printed Euler numbers, from the
+/// definitions: by-axis storage to letter order, the unit, the convention, the sense.
+quaterniond reading_of(const std::array<double, 3>& printed, const identify_candidate<double>& c) {
+  const euler_angles<double> letters =
+      c.order_of_angles == angle_order::by_axis
+          ? interop::from_by_axis(printed, c.convention.sequence)
+          : euler_angles<double>{printed[0], printed[1], printed[2]};
+  const double f = c.unit == angle_unit::degrees ? pi / 180.0 : 1.0;
+  const quaterniond r = to_quaternion(
+      euler_angles<double>{letters.first * f, letters.second * f, letters.third * f}, c.convention);
+  return c.sense == rotation_sense::active ? r : conjugate(r);
 }
 
 template <class Pred>
@@ -62,39 +115,58 @@ constexpr std::array<angle_unit, 2> units{angle_unit::radians, angle_unit::degre
 TEST_CASE("Euler printouts: 24 conventions x active/passive x radians/degrees, each found uniquely",
           "[identify][euler]") {
   auto g = make_engine(11);
+  const double tol = identify_options<double>{}.tolerance;
   int cases = 0;
+  int coincidences = 0;
   for (euler_convention conv : all_conventions) {
     for (rotation_sense s : senses) {
       for (angle_unit u : units) {
         for (int k = 0; k < 3; ++k) {
-          const quaterniond q = random_unit_quaternion<double>(g);
-          const euler_result<double> e =
-              to_euler(s == rotation_sense::active ? q : conjugate(q), conv);
+          const auto target = [s](const quaterniond& r) {
+            return s == rotation_sense::active ? r : conjugate(r);
+          };
+          const quaterniond q = generic_for(g, {conv}, target);
+          const euler_result<double> e = to_euler(target(q), conv);
           const double f = u == angle_unit::degrees ? 180.0 / pi : 1.0;
           const std::array<double, 3> printed{e.angles.first * f, e.angles.second * f,
                                               e.angles.third * f};
           const identify_report<double> rep = identify_euler(q, printed);
-          INFO(to_string(conv) << " " << to_string(s) << " " << to_string(u));
+          INFO(to_string(conv) << " " << to_string(s) << " " << to_string(u) << " printed "
+                               << printed[0] << " " << printed[1] << " " << printed[2]);
           REQUIRE(rep.status == identify_status::matched);
-          CHECK(rep.match_count == 1);
-          CHECK_FALSE(rep.ambiguous());
-          const auto& b = *rep.best();
-          CHECK(b.convention == conv);
-          CHECK(b.sense == s);
-          CHECK(b.unit == u);
-          CHECK(b.angle_residual < 1e-12);
-          CHECK(b.canonical_angles);
-          CHECK(b.component_residual < 1e-9);
           CHECK(rep.candidates.size() == 112);  // 96 in letter order + 16 by axis
+          const auto* truth = find_match(rep, [&](const auto& c) {
+            return c.convention == conv && c.sense == s && c.unit == u &&
+                   c.order_of_angles == angle_order::sequence;
+          });
+          REQUIRE(truth != nullptr);
+          CHECK(truth->angle_residual < 1e-12);
+          CHECK(truth->canonical_angles);
+          CHECK(truth->component_residual < 1e-9);
+          if (rep.match_count > 1) {
+            // Another reading prints the same numbers within the tolerance: the rotation lies
+            // on a coincidence surface of two conventions (about two draws in 10^6 meet one even
+            // away from zero angles and locks). That must be true of the numbers, checked from
+            // the definitions, and said.
+            ++coincidences;
+            for (const auto& c : rep.matches()) {
+              CHECK(rotation_distance(reading_of(printed, c), q) <= tol);
+            }
+            CHECK(rep.has_note(identify_note_code::several_conventions));
+            continue;
+          }
+          CHECK_FALSE(rep.ambiguous());
+          CHECK(rep.best() == truth);
           // The runner-up does not fit within the tolerance (a random rotation can come
-          // within 1e-4 rad of another convention's reading, but not within 1e-6).
-          CHECK(rep.candidates[1].angle_residual > identify_options<double>{}.tolerance);
+          // within 1e-4 rad of another convention's reading; a generic one not within 1e-6).
+          CHECK(rep.candidates[1].angle_residual > tol);
           ++cases;
         }
       }
     }
   }
-  CHECK(cases == 24 * 2 * 2 * 3);
+  CHECK(cases + coincidences == 24 * 2 * 2 * 3);
+  CHECK(coincidences <= 2);
 }
 
 TEST_CASE("quaternion printouts: w-first/w-last x Hamilton/JPL x active/passive, sign flips too",
@@ -104,7 +176,7 @@ TEST_CASE("quaternion printouts: w-first/w-last x Hamilton/JPL x active/passive,
     for (quaternion_algebra a : algebras) {
       for (rotation_sense s : senses) {
         for (int k = 0; k < 10; ++k) {
-          const quaterniond q = random_unit_quaternion<double>(g);
+          const quaterniond q = generic_rotation(g);
           std::array<double, 4> printed = quaternion_printout(q, o, a, s);
           const bool flip = k % 2 == 1;
           if (flip) {
@@ -178,7 +250,7 @@ TEST_CASE("matrix printouts: row/column-major x active/passive", "[identify][mat
   for (matrix_layout l : {matrix_layout::row_major, matrix_layout::column_major}) {
     for (rotation_sense s : senses) {
       for (int k = 0; k < 10; ++k) {
-        const quaterniond q = random_unit_quaternion<double>(g);
+        const quaterniond q = generic_rotation(g);
         const matrix3<double> m = s == rotation_sense::active ? to_matrix(q) : passive_matrix(q);
         const std::array<double, 9> printed =
             l == matrix_layout::row_major ? to_row_major_array(m) : to_column_major_array(m);
@@ -417,7 +489,12 @@ TEST_CASE("by-axis printouts: three.js, Blender and Unity are told apart from le
           "[identify][tools]") {
   auto g = make_engine(41);
   for (int n = 0; n < 20; ++n) {
-    const quaterniond q = random_unit_quaternion<double>(g);
+    // Generic in each convention printed below (all four read the same rotation q).
+    const quaterniond q = generic_for(g,
+                                      {{euler_sequence::yxz, rotation_frame::intrinsic},
+                                       {euler_sequence::yzx, rotation_frame::extrinsic},
+                                       {euler_sequence::xyz, rotation_frame::extrinsic}},
+                                      [](const quaterniond& r) { return r; });
     // three.js Euler 'YXZ' prints (x, y, z): intrinsic YXZ by axis.
     const euler_result<double> yxz = to_euler(q, {euler_sequence::yxz, rotation_frame::intrinsic});
     const std::array<double, 3> three{yxz.angles.second, yxz.angles.first, yxz.angles.third};
