@@ -488,6 +488,8 @@ TEST_CASE("a non-rotation is never a match", "[identify][errors]") {
 TEST_CASE("by-axis printouts: three.js, Blender and Unity are told apart from letter order",
           "[identify][tools]") {
   auto g = make_engine(41);
+  const double tol = identify_options<double>{}.tolerance;
+  int coincidences = 0;
   for (int n = 0; n < 20; ++n) {
     // Generic in each convention printed below (all four read the same rotation q).
     const quaterniond q = generic_for(g,
@@ -498,41 +500,56 @@ TEST_CASE("by-axis printouts: three.js, Blender and Unity are told apart from le
     // three.js Euler 'YXZ' prints (x, y, z): intrinsic YXZ by axis.
     const euler_result<double> yxz = to_euler(q, {euler_sequence::yxz, rotation_frame::intrinsic});
     const std::array<double, 3> three{yxz.angles.second, yxz.angles.first, yxz.angles.third};
-    const identify_report<double> r3 = identify_euler(q, three);
-    REQUIRE(r3.status == identify_status::matched);
-    CHECK(r3.match_count == 1);
-    CHECK(r3.best()->order_of_angles == angle_order::by_axis);
-    CHECK(r3.best()->convention ==
-          euler_convention{euler_sequence::yxz, rotation_frame::intrinsic});
-    CHECK(has_tool(r3.best()->tools, known_tool::three_js));
     // Blender order 'YZX' prints (x, y, z) of extrinsic yzx: by axis the same reading as
     // intrinsic XZY (three.js 'XZY').
     const euler_result<double> yzx = to_euler(q, {euler_sequence::yzx, rotation_frame::extrinsic});
     const std::array<double, 3> blender{yzx.angles.third, yzx.angles.first, yzx.angles.second};
-    const identify_report<double> rb = identify_euler(q, blender);
-    REQUIRE(rb.match_count == 1);
+    // Unity's eulerAngles (degrees, by axis, intrinsic YXZ).
+    const std::array<double, 3> unity{rad_to_deg(yxz.angles.second), rad_to_deg(yxz.angles.first),
+                                      rad_to_deg(yxz.angles.third)};
+    // tf2's getRPY (roll, pitch, yaw) is extrinsic xyz in letter order, printed by many tools.
+    const euler_result<double> rpy = to_euler(q, {euler_sequence::xyz, rotation_frame::extrinsic});
+    const std::array<double, 3> tf2{rpy.angles.first, rpy.angles.second, rpy.angles.third};
+    const std::array<std::array<double, 3>, 4> printouts{three, blender, unity, tf2};
+    std::array<identify_report<double>, 4> reps;
+    bool coincident = false;
+    for (std::size_t i = 0; i < 4; ++i) {
+      reps[i] = identify_euler(q, printouts[i]);
+      REQUIRE(reps[i].status == identify_status::matched);
+      coincident = coincident || reps[i].match_count != 1;
+    }
+    if (coincident) {
+      // A rotation on a coincidence surface of two readings (about one seed in 10^4 draws one, as
+      // in the 24-convention test): every match must reproduce it, from the definitions.
+      ++coincidences;
+      for (std::size_t i = 0; i < 4; ++i) {
+        for (const auto& c : reps[i].matches()) {
+          CHECK(rotation_distance(reading_of(printouts[i], c), q) <= tol);
+        }
+      }
+      continue;
+    }
+    const identify_report<double>& r3 = reps[0];
+    CHECK(r3.best()->order_of_angles == angle_order::by_axis);
+    CHECK(r3.best()->convention ==
+          euler_convention{euler_sequence::yxz, rotation_frame::intrinsic});
+    CHECK(has_tool(r3.best()->tools, known_tool::three_js));
+    const identify_report<double>& rb = reps[1];
     CHECK(rb.best()->order_of_angles == angle_order::by_axis);
     CHECK(rb.best()->convention ==
           euler_convention{euler_sequence::xzy, rotation_frame::intrinsic});
     CHECK(has_tool(rb.best()->tools, known_tool::blender));
     CHECK(has_tool(rb.best()->tools, known_tool::three_js));
-    // Unity's eulerAngles (degrees, by axis, intrinsic YXZ): matched in Unity's own axes, with a
-    // note that those are left-handed.
-    const std::array<double, 3> unity{rad_to_deg(yxz.angles.second), rad_to_deg(yxz.angles.first),
-                                      rad_to_deg(yxz.angles.third)};
-    const identify_report<double> ru = identify_euler(q, unity);
-    REQUIRE(ru.match_count == 1);
+    // Unity: matched in Unity's own axes, with a note that those are left-handed.
+    const identify_report<double>& ru = reps[2];
     CHECK(has_tool(ru.best()->tools, known_tool::unity));
     CHECK(ru.has_note(identify_note_code::left_handed_tool));
-    // tf2's getRPY (roll, pitch, yaw) is extrinsic xyz in letter order, printed by many tools.
-    const euler_result<double> rpy = to_euler(q, {euler_sequence::xyz, rotation_frame::extrinsic});
-    const identify_report<double> rt =
-        identify_euler(q, {rpy.angles.first, rpy.angles.second, rpy.angles.third});
-    REQUIRE(rt.match_count == 1);
+    const identify_report<double>& rt = reps[3];
     CHECK(rt.best()->order_of_angles == angle_order::sequence);
     CHECK(has_tool(rt.best()->tools, known_tool::ros_tf2));
     CHECK(has_tool(rt.best()->tools, known_tool::glm));
     CHECK(has_tool(rt.best()->tools, known_tool::px4));
     CHECK(rt.has_note(identify_note_code::several_tools));
   }
+  CHECK(coincidences <= 2);
 }
