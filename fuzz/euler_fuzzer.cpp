@@ -73,10 +73,9 @@ void check_batch(const std::vector<euler_angles<T>>& e, euler_convention from,
       const euler_result<T> ref = convert(e[i], from, to);
       // Both paths go through a quaternion of the angles (libm's sin/cos here, xsimd's there),
       // each within a few eps, so the distance agrees to a few eps (absolute).
-      fuzz::check_batch_status(st[i], dist[i], ref, T(8) * std::numeric_limits<T>::epsilon());
+      fuzz::check_batch_status(st[i], dist[i], ref);
       if (!ref.ok()) {
         check(out[i] == euler_angles<T>{});
-        check(std::isnan(dist[i]));
         continue;
       }
       const quaternion<T> qs = to_quaternion(e[i], from);

@@ -117,13 +117,19 @@ euler_status status_of(T distance) noexcept {
   return distance < opt.near_threshold ? euler_status::near_singular : euler_status::regular;
 }
 
-/// A batch result's status and distance against the scalar path's result `ref`, as
-/// batch/api.hpp documents them: invalid exactly where ref is; the batch distance within `tol`
-/// (rad) of ref's and its status the rule applied to it; so the status differs from ref's only
-/// where ref's distance lies within `tol` of the threshold between the two statuses (two
-/// evaluations, each accurate to a few eps, can then fall on either side).
+/// How far (rad) a batch distance to the singularity may lie from the scalar path's: both are
+/// accurate to a few eps in absolute terms (~1 ulp of the quaternion's components).
 template <class T>
-void check_batch_status(euler_status st, T dist, const euler_result<T>& ref, T tol) {
+inline constexpr T distance_tolerance = T(8) * std::numeric_limits<T>::epsilon();
+
+/// A batch result's status and distance against the scalar path's result `ref`, as
+/// batch/api.hpp documents them: invalid exactly where ref is; the batch distance within
+/// distance_tolerance of ref's and its status the rule applied to it; so the status differs
+/// from ref's only where ref's distance lies within that tolerance of the threshold between
+/// the two statuses (two evaluations, each accurate to a few eps, can then fall on either side).
+template <class T>
+void check_batch_status(euler_status st, T dist, const euler_result<T>& ref) {
+  const T tol = distance_tolerance<T>;
   check((st == euler_status::invalid_input) == (ref.status == euler_status::invalid_input));
   if (!ref.ok()) {
     check(std::isnan(dist));

@@ -78,7 +78,7 @@ void check_batch(const std::vector<quaternion<T>>& q, euler_convention c) {
     std::vector<matrix3<T>> m(n);
     check(batch::to_matrix(q, m, level) == n);
     for (std::size_t i = 0; i < n; ++i) {
-      fuzz::check_batch_status(st[i], dist[i], ref[i], T(8) * std::numeric_limits<T>::epsilon());
+      fuzz::check_batch_status(st[i], dist[i], ref[i]);
       euler_result<T> r;
       r.angles = out[i];
       r.status = st[i];
