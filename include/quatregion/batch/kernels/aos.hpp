@@ -130,7 +130,7 @@ struct aos {
 #if XSIMD_WITH_AVX2
 template <class T, class A>
 struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
-  static constexpr bool fast = true;  // 9-scalar records too: two 4 x 4 transposes (load9)
+  static constexpr bool fast = true;  // 9-scalar records too (load9, store9)
   static constexpr bool can_stream = false;
   static void fence(bool) noexcept {}
   template <std::size_t Bytes>
@@ -138,100 +138,98 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
   using V = vec<T, A>;
   static constexpr std::size_t W = V::size;
 
-  QUATREGION_BATCH_ALWAYS_INLINE static __m256 f(const V& v) noexcept {
-    if constexpr (sizeof(T) == 8) {
-      return _mm256_castpd_ps(v);
-    } else {
-      return v;
-    }
-  }
-  QUATREGION_BATCH_ALWAYS_INLINE static V t(__m256 v) noexcept {
-    if constexpr (sizeof(T) == 8) {
-      return V(_mm256_castps_pd(v));
-    } else {
-      return V(v);
-    }
-  }
-  QUATREGION_BATCH_ALWAYS_INLINE static __m256 ld(const T* p) noexcept {
-    return _mm256_loadu_ps(reinterpret_cast<const float*>(p));
-  }
-  QUATREGION_BATCH_ALWAYS_INLINE static void st(T* p, __m256 v) noexcept {
-    _mm256_storeu_ps(reinterpret_cast<float*>(p), v);
-  }
-  /// 4 x 4 transpose of doubles (or two 4 x 4 transposes of floats, one per 128-bit lane).
+  /// Two 4 x 4 transposes of floats, one per 128-bit lane (in-lane shuffles only). Doubles
+  /// need no such step: load_pairs and store_pairs move them by 128-bit halves.
   QUATREGION_BATCH_ALWAYS_INLINE static void transpose4(__m256 (&r)[4]) noexcept {
-    if constexpr (sizeof(T) == 8) {
-      const __m256d r0 = _mm256_castps_pd(r[0]), r1 = _mm256_castps_pd(r[1]);
-      const __m256d r2 = _mm256_castps_pd(r[2]), r3 = _mm256_castps_pd(r[3]);
-      const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
-      const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
-      r[0] = _mm256_castpd_ps(_mm256_permute2f128_pd(t0, t2, 0x20));
-      r[1] = _mm256_castpd_ps(_mm256_permute2f128_pd(t1, t3, 0x20));
-      r[2] = _mm256_castpd_ps(_mm256_permute2f128_pd(t0, t2, 0x31));
-      r[3] = _mm256_castpd_ps(_mm256_permute2f128_pd(t1, t3, 0x31));
-    } else {
-      const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
-      const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
-      r[0] = _mm256_shuffle_ps(t0, t2, 0x44);
-      r[1] = _mm256_shuffle_ps(t0, t2, 0xEE);
-      r[2] = _mm256_shuffle_ps(t1, t3, 0x44);
-      r[3] = _mm256_shuffle_ps(t1, t3, 0xEE);
-    }
+    static_assert(sizeof(T) == 4);
+    const __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+    const __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    r[0] = _mm256_shuffle_ps(t0, t2, 0x44);
+    r[1] = _mm256_shuffle_ps(t0, t2, 0xEE);
+    r[2] = _mm256_shuffle_ps(t1, t3, 0x44);
+    r[3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+  }
+
+  /// Two 128-bit loads into the low and the high lane: the cross-lane half of a transpose
+  /// done by the loads themselves (for doubles: two scalars of record l and of record l + 2).
+  QUATREGION_BATCH_ALWAYS_INLINE static __m256d ld_pair(const double* lo,
+                                                        const double* hi) noexcept {
+    return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(lo)), _mm_loadu_pd(hi), 1);
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static __m256 ld_pair(const float* lo, const float* hi) noexcept {
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
+  }
+  /// The inverse of ld_pair: the low lane to `lo`, the high lane to `hi`.
+  QUATREGION_BATCH_ALWAYS_INLINE static void st_pair(double* lo, double* hi, __m256d v) noexcept {
+    _mm_storeu_pd(lo, _mm256_castpd256_pd128(v));
+    _mm_storeu_pd(hi, _mm256_extractf128_pd(v, 1));
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static void st_pair(float* lo, float* hi, __m256 v) noexcept {
+    _mm_storeu_ps(lo, _mm256_castps256_ps128(v));
+    _mm_storeu_ps(hi, _mm256_extractf128_ps(v, 1));
+  }
+  /// Scalars (j, j + 1) of the W = 4 double records at `src` (stride `S`) -> the registers of
+  /// components j and j + 1, in record order: two ld_pair and two in-lane unpacks.
+  template <std::size_t S>
+  QUATREGION_BATCH_ALWAYS_INLINE static void load_pairs(const double* src, std::size_t j, V& a,
+                                                        V& b) noexcept {
+    const __m256d r02 = ld_pair(src + j, src + 2 * S + j);
+    const __m256d r13 = ld_pair(src + S + j, src + 3 * S + j);
+    a = V(_mm256_unpacklo_pd(r02, r13));
+    b = V(_mm256_unpackhi_pd(r02, r13));
+  }
+  /// The inverse of load_pairs.
+  template <std::size_t S>
+  QUATREGION_BATCH_ALWAYS_INLINE static void store_pairs(const V& a, const V& b, std::size_t j,
+                                                         double* dst) noexcept {
+    st_pair(dst + j, dst + 2 * S + j, _mm256_unpacklo_pd(a, b));
+    st_pair(dst + S + j, dst + 3 * S + j, _mm256_unpackhi_pd(a, b));
   }
 
   QUATREGION_BATCH_ALWAYS_INLINE static void load4(const T* src, V (&out)[4]) noexcept {
-    __m256 r[4];
     if constexpr (sizeof(T) == 8) {
-      for (std::size_t k = 0; k < 4; ++k) {
-        r[k] = ld(src + 4 * k);
-      }
+      load_pairs<4>(src, 0, out[0], out[1]);
+      load_pairs<4>(src, 2, out[2], out[3]);
     } else {  // record k in the low lane, record k + 4 in the high lane
+      __m256 r[4];
       for (std::size_t k = 0; k < 4; ++k) {
-        r[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(src + 4 * k)),
-                                    _mm_loadu_ps(src + 4 * (k + 4)), 1);
+        r[k] = ld_pair(src + 4 * k, src + 4 * (k + 4));
       }
-    }
-    transpose4(r);
-    for (std::size_t k = 0; k < 4; ++k) {
-      out[k] = t(r[k]);
+      transpose4(r);
+      for (std::size_t k = 0; k < 4; ++k) {
+        out[k] = V(r[k]);
+      }
     }
   }
   template <bool Stream = false>
   QUATREGION_BATCH_ALWAYS_INLINE static void store4(const V (&in)[4], T* dst) noexcept {
-    __m256 r[4] = {f(in[0]), f(in[1]), f(in[2]), f(in[3])};
-    transpose4(r);
     if constexpr (sizeof(T) == 8) {
-      for (std::size_t k = 0; k < 4; ++k) {
-        st(dst + 4 * k, r[k]);
-      }
+      store_pairs<4>(in[0], in[1], 0, dst);
+      store_pairs<4>(in[2], in[3], 2, dst);
     } else {
+      __m256 r[4] = {in[0], in[1], in[2], in[3]};
+      transpose4(r);
       for (std::size_t k = 0; k < 4; ++k) {
-        _mm_storeu_ps(dst + 4 * k, _mm256_castps256_ps128(r[k]));
-        _mm_storeu_ps(dst + 4 * (k + 4), _mm256_extractf128_ps(r[k], 1));
+        st_pair(dst + 4 * k, dst + 4 * (k + 4), r[k]);
       }
     }
   }
-  /// W records of 3 scalars -> 3 registers. In-lane shuffles and blends, plus one (double)
-  /// or three (float) cross-lane permutes, instead of a permute-and-blend network per
-  /// register: 6 (double) or 8 (float) shuffles for W records.
+  /// W records of 3 scalars -> 3 registers by 128-bit loads (ld_pair) and in-lane shuffles,
+  /// with no cross-lane shuffle: 3 (double) or 5 (float) shuffles for W records.
   QUATREGION_BATCH_ALWAYS_INLINE static void load3(const T* src, V (&out)[3]) noexcept {
     if constexpr (sizeof(T) == 8) {
-      // a = [x0 y0 | z0 x1], b = [y1 z1 | x2 y2], c = [z2 x3 | y3 z3]
-      const __m256d a = _mm256_loadu_pd(src), b = _mm256_loadu_pd(src + 4),
-                    c = _mm256_loadu_pd(src + 8);
-      const __m256d p = _mm256_blend_pd(a, b, 0b1100);       // x0 y0 | x2 y2
-      const __m256d q = _mm256_permute2f128_pd(a, c, 0x21);  // z0 x1 | z2 x3
-      const __m256d r = _mm256_blend_pd(b, c, 0b1100);       // y1 z1 | y3 z3
-      out[0] = V(_mm256_shuffle_pd(p, q, 0b1010));
-      out[1] = V(_mm256_shuffle_pd(p, r, 0b0101));
-      out[2] = V(_mm256_shuffle_pd(q, r, 0b1010));
+      const __m256d a = ld_pair(src, src + 6);       // x0 y0 | x2 y2
+      const __m256d b = ld_pair(src + 2, src + 8);   // z0 x1 | z2 x3
+      const __m256d c = ld_pair(src + 4, src + 10);  // y1 z1 | y3 z3
+      out[0] = V(_mm256_shuffle_pd(a, b, 0b1010));
+      out[1] = V(_mm256_shuffle_pd(a, c, 0b0101));
+      out[2] = V(_mm256_shuffle_pd(b, c, 0b1010));
     } else {
       // Records 0..3 to the low halves, 4..7 to the high halves; then per 128-bit lane the
       // SSE deinterleave of four 3-float records.
-      const __m256 a = ld(src), b = ld(src + 8), c = ld(src + 16);
-      const __m256 m0 = _mm256_permute2f128_ps(a, b, 0x30);                  // x0 y0 z0 x1 | x4 ..
-      const __m256 m1 = _mm256_permute2f128_ps(a, c, 0x21);                  // y1 z1 x2 y2 | y5 ..
-      const __m256 m2 = _mm256_permute2f128_ps(b, c, 0x30);                  // z2 x3 y3 z3 | z6 ..
+      const __m256 m0 = ld_pair(src, src + 12);                              // x0 y0 z0 x1 | x4 ..
+      const __m256 m1 = ld_pair(src + 4, src + 16);                          // y1 z1 x2 y2 | y5 ..
+      const __m256 m2 = ld_pair(src + 8, src + 20);                          // z2 x3 y3 z3 | z6 ..
       const __m256 xy = _mm256_shuffle_ps(m1, m2, _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
       const __m256 yz = _mm256_shuffle_ps(m0, m1, _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
       out[0] = V(_mm256_shuffle_ps(m0, xy, _MM_SHUFFLE(2, 0, 3, 0)));
@@ -244,12 +242,9 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
   QUATREGION_BATCH_ALWAYS_INLINE static void store3(const V (&in)[3], T* dst) noexcept {
     if constexpr (sizeof(T) == 8) {
       const __m256d x = in[0], y = in[1], z = in[2];
-      const __m256d p = _mm256_unpacklo_pd(x, y);         // x0 y0 | x2 y2
-      const __m256d q = _mm256_shuffle_pd(z, x, 0b1010);  // z0 x1 | z2 x3
-      const __m256d r = _mm256_unpackhi_pd(y, z);         // y1 z1 | y3 z3
-      _mm256_storeu_pd(dst, _mm256_permute2f128_pd(p, q, 0x20));
-      _mm256_storeu_pd(dst + 4, _mm256_blend_pd(r, p, 0b1100));
-      _mm256_storeu_pd(dst + 8, _mm256_permute2f128_pd(q, r, 0x31));
+      st_pair(dst, dst + 6, _mm256_unpacklo_pd(x, y));             // x0 y0 | x2 y2
+      st_pair(dst + 2, dst + 8, _mm256_shuffle_pd(z, x, 0b1010));  // z0 x1 | z2 x3
+      st_pair(dst + 4, dst + 10, _mm256_unpackhi_pd(y, z));        // y1 z1 | y3 z3
     } else {
       const __m256 x = in[0], y = in[1], z = in[2];
       const __m256 a = _mm256_unpacklo_ps(x, y);                           // x0 y0 x1 y1
@@ -261,71 +256,75 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       const __m256 m0 = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 1, 0));  // x0 y0 z0 x1
       const __m256 m1 = _mm256_shuffle_ps(c, d, _MM_SHUFFLE(1, 0, 2, 0));  // y1 z1 x2 y2
       const __m256 m2 = _mm256_shuffle_ps(e, g, _MM_SHUFFLE(3, 2, 2, 0));  // z2 x3 y3 z3
-      st(dst, _mm256_permute2f128_ps(m0, m1, 0x20));
-      st(dst + 8, _mm256_permute2f128_ps(m2, m0, 0x30));
-      st(dst + 16, _mm256_permute2f128_ps(m1, m2, 0x31));
+      st_pair(dst, dst + 12, m0);
+      st_pair(dst + 4, dst + 16, m1);
+      st_pair(dst + 8, dst + 20, m2);
     }
   }
   /// W records of 9 scalars (column-major matrices) -> 9 registers. Scalars 0..7 of each
-  /// record by unaligned loads and 4 x 4 transposes; the ninth by scalar loads (a gather is
+  /// record by 128-bit loads and in-lane unpacks (double) or 4 x 4 transposes within each
+  /// 128-bit lane (float); the ninth by scalar loads (a gather is
   /// slower than four or eight loads on the AVX2 machines measured). No load leaves the W
   /// records.
   QUATREGION_BATCH_ALWAYS_INLINE static void load9(const T* src, V (&out)[9]) noexcept {
-    __m256 r[4];
-    __m256 s[4];
     if constexpr (sizeof(T) == 8) {
-      // r[l]: record l's scalars 0..3, s[l]: its scalars 4..7.
-      for (std::size_t l = 0; l < 4; ++l) {
-        r[l] = ld(src + 9 * l);
-        s[l] = ld(src + 9 * l + 4);
+      for (std::size_t j = 0; j < 8; j += 2) {
+        load_pairs<9>(src, j, out[j], out[j + 1]);
       }
       out[8] = V(_mm256_set_pd(src[35], src[26], src[17], src[8]));
     } else {
       // Register k of r: record k's scalars 0..3 (low half) and record k + 4's (high half),
-      // the layout transpose4 reads; s alike for scalars 4..7.
+      // the layout transpose4 reads; s alike for scalars 4..7. The halves come from 128-bit
+      // loads, so no cross-lane shuffle is needed.
+      __m256 r[4];
+      __m256 s[4];
       for (std::size_t k = 0; k < 4; ++k) {
-        const __m256 a = ld(src + 9 * k);
-        const __m256 b = ld(src + 9 * (k + 4));
-        r[k] = _mm256_permute2f128_ps(a, b, 0x20);
-        s[k] = _mm256_permute2f128_ps(a, b, 0x31);
+        r[k] = ld_pair(src + 9 * k, src + 9 * (k + 4));
+        s[k] = ld_pair(src + 9 * k + 4, src + 9 * (k + 4) + 4);
       }
       out[8] =
           V(_mm256_set_ps(src[71], src[62], src[53], src[44], src[35], src[26], src[17], src[8]));
-    }
-    transpose4(r);
-    transpose4(s);
-    for (std::size_t k = 0; k < 4; ++k) {
-      out[k] = t(r[k]);
-      out[4 + k] = t(s[k]);
+      transpose4(r);
+      transpose4(s);
+      for (std::size_t k = 0; k < 4; ++k) {
+        out[k] = V(r[k]);
+        out[4 + k] = V(s[k]);
+      }
     }
   }
-  /// The inverse of load9 (never streamed): the two 4 x 4 transposes back, unaligned stores
-  /// of scalars 0..7 of each record, the ninth scalar of each record stored on its own. No
-  /// store leaves the W records. (For double, pairs of components by in-lane unpacks and
-  /// 128-bit stores, with no cross-lane shuffle, measured no faster on AMD Zen 3, where quat
-  /// -> matrix f64 runs at ~9 cycles per element either way, as Eigen's loop does.)
+  /// The inverse of load9 (never streamed): 128-bit stores of scalars 0..7 of each record
+  /// (pairs of components by in-lane unpacks for double, two in-lane 4 x 4 transposes for
+  /// float), the ninth scalar of each record stored on its own. No store leaves the W
+  /// records. The 128-bit halves avoid every cross-lane shuffle: on AMD Zen 1, which splits
+  /// 256-bit operations, a vperm2f128 is 8 micro-ops, and quat -> matrix f64 ran 15 % faster
+  /// this way (docs/benchmarks.md, eighth pass). On Zen 3 an earlier measurement found the
+  /// pairs form no faster than the permutes (~9 cycles per element either way).
   template <bool Stream = false>
   QUATREGION_BATCH_ALWAYS_INLINE static void store9(const V (&in)[9], T* dst) noexcept {
     static_assert(!Stream, "store9 is never streamed");
-    __m256 r[4] = {f(in[0]), f(in[1]), f(in[2]), f(in[3])};
-    __m256 s[4] = {f(in[4]), f(in[5]), f(in[6]), f(in[7])};
-    transpose4(r);
-    transpose4(s);
-    alignas(32) T ninth[W];
-    st(ninth, f(in[8]));
     if constexpr (sizeof(T) == 8) {
-      for (std::size_t l = 0; l < 4; ++l) {
-        st(dst + 9 * l, r[l]);
-        st(dst + 9 * l + 4, s[l]);
+      for (std::size_t j = 0; j < 8; j += 2) {
+        store_pairs<9>(in[j], in[j + 1], j, dst);
       }
+      const __m128d lo = _mm256_castpd256_pd128(in[8]), hi = _mm256_extractf128_pd(in[8], 1);
+      _mm_storel_pd(dst + 8, lo);
+      _mm_storeh_pd(dst + 17, lo);
+      _mm_storel_pd(dst + 26, hi);
+      _mm_storeh_pd(dst + 35, hi);
     } else {
+      alignas(32) T ninth[W];
+      in[8].store_aligned(ninth);
+      __m256 r[4] = {in[0], in[1], in[2], in[3]};
+      __m256 s[4] = {in[4], in[5], in[6], in[7]};
+      transpose4(r);
+      transpose4(s);
       for (std::size_t k = 0; k < 4; ++k) {
-        st(dst + 9 * k, _mm256_permute2f128_ps(r[k], s[k], 0x20));
-        st(dst + 9 * (k + 4), _mm256_permute2f128_ps(r[k], s[k], 0x31));
+        st_pair(dst + 9 * k, dst + 9 * (k + 4), r[k]);
+        st_pair(dst + 9 * k + 4, dst + 9 * (k + 4) + 4, s[k]);
       }
-    }
-    for (std::size_t l = 0; l < W; ++l) {
-      dst[9 * l + 8] = ninth[l];
+      for (std::size_t l = 0; l < W; ++l) {
+        dst[9 * l + 8] = ninth[l];
+      }
     }
   }
   /// Status bytes from the two masks' sign bits (regular 0, near_singular 1, singular 2).
