@@ -539,7 +539,8 @@ int run_paper(const paper_command_options& o) {
   io.kind = output_kind::custom;
   io.degrees = p.degrees;
   // The reports of the block being printed: computed once by the conversion, read by the
-  // formatter (both run on the converting thread, one block at a time).
+  // formatter (both run on the formatting thread, one block at a time).
+  io.rows_hold_results = false;
   auto reports = std::make_shared<std::vector<paper_report<double>>>();
   const paper_report<double> bad = nan_report(p);
   io.convert = [p, reports](const double* in, std::size_t n, row* out) {

@@ -1,5 +1,5 @@
 // The record pipeline of the quatregion record commands (stream.hpp): command-line values,
-// and the threaded stream (read -> parse on one thread, convert -> format -> write on the other).
+// and the threaded stream (read -> parse -> convert on one thread, format -> write on the other).
 #include "stream.hpp"
 
 #include <poll.h>
@@ -139,14 +139,16 @@ int run_values(const io_options& o, const command_io& io) {
   return exit_ok;
 }
 
-/// A block of parsed records, passed from the reading thread to the converting one.
+/// A block of parsed records, passed from the reading thread to the formatting one.
 struct parsed_block {
   enum class mark : std::uint8_t { ok, nan_row, skipped, stop };
   std::vector<double> in;
   std::vector<std::uint64_t> lines;
   std::vector<mark> marks;
   std::vector<std::string> messages;  ///< for marks other than ok
+  std::vector<row> rows;              ///< the conversion's rows, once `converted`
   std::size_t n{0};
+  bool converted{false};
   bool last{false};   ///< no block follows
   int fatal_code{0};  ///< non-zero: after this block, fail with fatal_message
   std::string fatal_message;
@@ -199,18 +201,16 @@ bool would_block(int fd) noexcept {
   return ::poll(&p, 1, 0) == 0;
 }
 
-/// Streams records through the conversion in blocks: a reading thread splits and parses
-/// lines (read -> parse), the calling thread converts, formats and writes each block in
-/// input order (convert -> format -> write), so the two halves overlap. Memory is constant:
-/// three blocks of 4096 records plus the 2 MiB line buffer and the 1 MiB output buffer.
+/// Streams records through the conversion in blocks: a reading thread splits, parses and
+/// converts (read -> parse -> convert), the calling thread formats and writes each block in
+/// input order (format -> write), so the two halves overlap and take about the same time.
+/// A command whose rows do not hold all its results (command_io::rows_hold_results) is
+/// converted on the calling thread instead. Memory is constant: three blocks of 4096
+/// records and their rows, plus the 2 MiB line buffer and the 1 MiB output buffer.
 class stream_runner {
  public:
   stream_runner(const io_options& o, const command_io& io)
-      : o_(o),
-        io_(io),
-        f_(record_format(o.format_name, false)),
-        policy_(parse_policy(o.on_error)),
-        rows_(block_records) {
+      : o_(o), io_(io), f_(record_format(o.format_name, false)), policy_(parse_policy(o.on_error)) {
     if (io.in_fields > max_fields || io.in_fields == 0) {
       throw cli_error{exit_io, "internal error: bad field count"};
     }
@@ -219,6 +219,7 @@ class stream_runner {
       b.lines.resize(block_records);
       b.marks.resize(block_records);
       b.messages.resize(block_records);
+      b.rows.resize(block_records);
     }
   }
 
@@ -316,6 +317,7 @@ class stream_runner {
       parsed_block* b = free_.pop();
       while (b != nullptr) {
         b->n = 0;
+        b->converted = false;
         b->last = false;
         b->fatal_code = 0;
         bool done = false;
@@ -385,6 +387,9 @@ class stream_runner {
           ++b->n;
         }
         b->last = done;
+        if (io_.rows_hold_results) {
+          convert(*b);  // here, so the other thread only formats and writes
+        }
         full_.push(b);
         if (done) {
           return;
@@ -420,23 +425,34 @@ class stream_runner {
     }
   }
 
-  /// Convert the block (one call: the batch step), then format it in input order.
+  /// Converts the block's records (one call: the batch step) into its rows.
+  void convert(parsed_block& b) const {
+    const auto n = static_cast<std::ptrdiff_t>(b.n);
+    std::fill(b.rows.begin(), b.rows.begin() + n, row{});
+    for (std::size_t i = 0; i < b.n; ++i) {
+      b.rows[i].slot = i;
+    }
+    if (b.n > 0) {
+      io_.convert(b.in.data(), b.n, b.rows.data());
+    }
+    b.converted = true;
+  }
+
+  /// Converts the block if the reading thread has not, then formats it in input order.
   void consume(parsed_block& b, output_writer& w) {
     const std::size_t n = b.n;
     if (n == 0) {
       return;
     }
-    std::fill(rows_.begin(), rows_.begin() + static_cast<std::ptrdiff_t>(n), row{});
-    for (std::size_t i = 0; i < n; ++i) {
-      rows_[i].slot = i;
+    if (!b.converted) {
+      convert(b);
     }
-    io_.convert(b.in.data(), n, rows_.data());
     for (std::size_t i = 0; i < n; ++i) {
       if (b.marks[i] != parsed_block::mark::ok) {
         bad_record(b.messages[i], w);
         continue;
       }
-      const row& r = rows_[i];
+      const row& r = b.rows[i];
       if (!r.ok()) {
         bad_record("line " + std::to_string(b.lines[i]) + ": " + row_error_text(r), w);
         continue;
@@ -456,7 +472,6 @@ class stream_runner {
   std::array<parsed_block, 3> blocks_{};
   block_queue free_;
   block_queue full_;
-  std::vector<row> rows_;
   std::uint64_t errors_{0};
   std::atomic<bool> producer_failed_{false};
   std::thread* reader_{nullptr};  ///< the reading thread, while run() is active

@@ -39,6 +39,11 @@ struct command_io : row_format {
   unsigned degree_fields{0};
   /// The conversion step: n records of in_fields numbers -> n rows (rows come value-initialised).
   std::function<void(const double* in, std::size_t n, row* out)> convert;
+  /// True if `convert` leaves everything the formatter prints in the rows. The reading
+  /// thread then converts each block while the other thread formats the one before. False
+  /// for a command that keeps side data per row slot (paper): its blocks are converted on
+  /// the formatting thread, just before they are printed.
+  bool rows_hold_results{true};
 };
 
 /// Runs a command over the command-line values or the input stream; returns the exit status.
