@@ -296,7 +296,7 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
   /// (pairs of components by in-lane unpacks for double, two in-lane 4 x 4 transposes for
   /// float), the ninth scalar of each record stored on its own. No store leaves the W
   /// records. The 128-bit halves avoid every cross-lane shuffle: on AMD Zen 1, which splits
-  /// 256-bit operations, a vperm2f128 is 8 micro-ops, and quat -> matrix f64 ran 15 % faster
+  /// 256-bit operations, a vperm2f128 is 8 micro-ops, and quat -> matrix f64 ran 12 % faster
   /// this way (docs/benchmarks.md, eighth pass). On Zen 3 an earlier measurement found the
   /// pairs form no faster than the permutes (~9 cycles per element either way).
   template <bool Stream = false>
