@@ -1,6 +1,7 @@
 /// @file batch/kernels/aos.hpp
-/// Array-of-structs records <-> registers: the generic padded loads and stores, and on AVX-512
-/// the in-register transposes (two-source permutes).
+/// Array-of-structs records <-> registers: the generic padded loads and stores, and the
+/// in-register transposes of AVX2 (128-bit halves and in-lane shuffles) and AVX-512
+/// (two-source permutes).
 /// SIMD kernels of the batch conversions, templated on the xsimd architecture (see
 /// batch/kernels.hpp for why every function has the architecture among its parameters).
 /// IWYU pragma: private, include <quatregion/batch.hpp>
