@@ -65,6 +65,23 @@ TEMPLATE_TEST_CASE("batch rotate equals the scalar rotate", "[batch][rotate]", f
       batch::rotate(std::span<const quaternion<T>>(q), std::span<const vector3<T>>(w), std::span(w),
                     level);
       CHECK(w == b);
+      // One record off the allocations' starts (the 3-scalar records' loads and stores by
+      // 128-bit halves then straddle other boundaries), a sentinel record on each side of the
+      // outputs: the same bits, and nothing written outside the n records.
+      const vector3<T> sentinel(T(7), T(7), T(7));
+      std::vector<vector3<T>> vs(n + 1);
+      std::copy(v.begin(), v.end(), vs.begin() + 1);
+      std::vector<vector3<T>> as(n + 2, sentinel), bs(n + 2, sentinel);
+      const auto vin = std::span<const vector3<T>>(vs).subspan(1, n);
+      REQUIRE(batch::rotate(one, vin, std::span(as).subspan(1, n), level) == n);
+      REQUIRE(batch::rotate(std::span<const quaternion<T>>(q), vin, std::span(bs).subspan(1, n),
+                            level) == n);
+      CHECK(as.front() == sentinel);
+      CHECK(as.back() == sentinel);
+      CHECK(bs.front() == sentinel);
+      CHECK(bs.back() == sentinel);
+      CHECK(std::equal(a.begin(), a.end(), as.begin() + 1));
+      CHECK(std::equal(b.begin(), b.end(), bs.begin() + 1));
     }
   }
 }
