@@ -14,6 +14,7 @@
 //    printable ASCII only; the same line as a maneuver file parses without crashing;
 //  - error messages are built without touching memory out of bounds (ASan).
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -52,12 +53,17 @@ struct memory_source {
 };
 
 void check_roundtrip(double v) {
-  char buf[32];
+  char buf[48];
   char* end = write_shortest(buf, v);
   double back = 0;
   check(parse_number(std::string_view(buf, static_cast<std::size_t>(end - buf)), back) ==
         parse_status::ok);
   check(back == v);
+  // The bytes of std::to_chars (shortest.hpp lays Dragonbox's digits out as it does).
+  char ref[48];
+  char* ref_end = std::to_chars(ref, ref + sizeof ref, v == 0.0 ? 0.0 : v).ptr;
+  check(std::string_view(buf, static_cast<std::size_t>(end - buf)) ==
+        std::string_view(ref, static_cast<std::size_t>(ref_end - ref)));
   char buf2[32];
   check(write_rounded(buf2, v) > buf2);
 }

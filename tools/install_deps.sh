@@ -16,6 +16,7 @@ packages=(
   catch2                       # the tests (Catch2 v2)
   libbenchmark-dev             # the benchmarks
   libcli11-dev                 # the CLI
+  libdragonbox-dev             # the CLI's shortest number printing (src/cli/shortest.hpp)
   libxsimd-dev                 # the SIMD batch kernels and the quatregion::batch component
   pkg-config                   # the pkg-config packaging test (pkgconf)
   git                          # .ci/format.sh and the docs-commands test list the tree's files

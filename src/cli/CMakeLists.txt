@@ -21,6 +21,10 @@ endif()
 # expression; without it batch.hpp compiles its kernels inline or runs its scalar loop.
 target_link_libraries(quatregion_cli PRIVATE $<TARGET_NAME_IF_EXISTS:quatregion_batch>)
 
+# Shortest round-trip printing: Dragonbox where found, else std::to_chars (shortest.cmake).
+include("${CMAKE_CURRENT_SOURCE_DIR}/shortest.cmake")
+target_link_libraries(quatregion_cli PRIVATE quatregion_cli_shortest)
+
 # Installed as a program, deliberately outside the library's export set (consumers of
 # quatregion::quatregion never need CLI11).
 install(TARGETS quatregion_cli RUNTIME)

@@ -24,6 +24,8 @@
 #include <system_error>
 #include <vector>
 
+#include "shortest.hpp"
+
 namespace quatregion::cli {
 
 /// The most numbers in one record (a 3x3 matrix).
@@ -239,8 +241,9 @@ inline char* guard_number(char* buf, double v) noexcept {
 }
 }  // namespace detail
 
-/// Writes the shortest decimal form that reads back to the same double (std::to_chars
-/// without precision); -0 prints as 0. Returns the end pointer. `buf` needs 32 bytes.
+/// Writes the shortest decimal form that reads back to the same double (the bytes of
+/// std::to_chars without precision, shortest.hpp); -0 prints as 0. Returns the end pointer.
+/// `buf` needs 48 bytes (all of which may be written; the text is at most 24).
 inline char* write_shortest(char* buf, double v) noexcept {
   if (char* p = detail::guard_number(buf, v)) {
     return p;
@@ -248,7 +251,7 @@ inline char* write_shortest(char* buf, double v) noexcept {
   if (v == 0.0) {
     v = 0.0;  // drop the sign of -0
   }
-  return std::to_chars(buf, buf + 32, v).ptr;
+  return shortest_chars(buf, v);
 }
 
 /// Writes v with 12 significant digits (for people; csv and json are exact).
@@ -292,7 +295,7 @@ class buffered_writer {
   }
   /// Shortest round-trip form.
   void number(double v) {
-    reserve(32);
+    reserve(48);
     len_ = static_cast<std::size_t>(write_shortest(buf_.data() + len_, v) - buf_.data());
   }
   /// Rounded form for text output.

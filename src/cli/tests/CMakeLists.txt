@@ -740,3 +740,14 @@ cli_bad(rigid_body_overflow "the state stopped being finite after t = [0-9.e+-]+
         -- sh -c [[f=$(mktemp) && trap 'rm -f "$f"' EXIT && printf '0,100,body,1e300,1e300,0\n' > "$f" && "$0" rigid-body --inertia 1 2 2.5 --omega 0 0 1 --duration 100 --dt 1 --torque "$f"]] ${Q})
 cli_case(rigid_body_torque_header --stdout-is "2,0,0,1,4,2"
          -- sh -c [[f=$(mktemp) && trap 'rm -f "$f"' EXIT && printf 't_start,t_end,frame,mx,my,mz\n0,10,Body,0,0,2\n' > "$f" && "$0" rigid-body --inertia 2 3 4 --omega 0 0 0 --rad --torque "$f" --duration 2 --dt 0.5 | tail -n 1 | cut -d, -f1,6-8,11-12]] ${Q})
+
+# --- the shortest printing against std::to_chars (a unit test of src/cli/shortest.hpp) -------
+# Built where the CLI prints with Dragonbox (otherwise shortest_chars is std::to_chars itself).
+if(QUATREGION_CLI_DRAGONBOX)
+  add_executable(cli_shortest_test shortest_test.cpp)
+  target_include_directories(cli_shortest_test PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
+  target_link_libraries(cli_shortest_test PRIVATE quatregion::quatregion quatregion_catch_main
+                        quatregion_cli_shortest $<TARGET_NAME_IF_EXISTS:quatregion_dev_flags>)
+  add_test(NAME cli_shortest_test COMMAND cli_shortest_test --rng-seed time)
+  set_tests_properties(cli_shortest_test PROPERTIES LABELS cli TIMEOUT 300)
+endif()
