@@ -175,6 +175,11 @@ class block_queue {
     q_.pop_front();
     return b;
   }
+  /// True if no block waits in the queue now.
+  bool empty() {
+    const std::lock_guard<std::mutex> lock(m_);
+    return q_.empty();
+  }
   void cancel() {
     {
       const std::lock_guard<std::mutex> lock(m_);
@@ -201,11 +206,14 @@ bool would_block(int fd) noexcept {
   return ::poll(&p, 1, 0) == 0;
 }
 
-/// Streams records through the conversion in blocks: a reading thread splits, parses and
-/// converts (read -> parse -> convert), the calling thread formats and writes each block in
-/// input order (format -> write), so the two halves overlap and take about the same time.
+/// Streams records through the conversion in blocks: a reading thread splits and parses
+/// (read -> parse), the calling thread formats and writes each block in input order
+/// (format -> write), so the two halves overlap. Each block's conversion runs on whichever
+/// of the two has time for it: the reading thread converts a block when parsed blocks are
+/// already waiting for the other thread, and leaves it to the other thread when that one is
+/// waiting, so the two carry about the same work whether parsing or printing costs more.
 /// A command whose rows do not hold all its results (command_io::rows_hold_results) is
-/// converted on the calling thread instead. Memory is constant: three blocks of 4096
+/// always converted on the calling thread. Memory is constant: three blocks of 4096
 /// records and their rows, plus the 2 MiB line buffer and the 1 MiB output buffer.
 class stream_runner {
  public:
@@ -387,8 +395,10 @@ class stream_runner {
           ++b->n;
         }
         b->last = done;
-        if (io_.rows_hold_results) {
-          convert(*b);  // here, so the other thread only formats and writes
+        // The conversion goes to whichever thread has time for it: here while the formatting
+        // thread is behind (blocks wait for it), there while it is waiting for this one.
+        if (io_.rows_hold_results && !full_.empty()) {
+          convert(*b);
         }
         full_.push(b);
         if (done) {
