@@ -110,10 +110,9 @@ inline char* shortest_chars(char* buf, double v) noexcept {
   const char first = static_cast<char>('0' + hi / 100000000U);
   const std::uint64_t a = d::ascii8(static_cast<std::uint32_t>(hi % 100000000U));
   const std::uint64_t b = d::ascii8(static_cast<std::uint32_t>(s17 % 100000000U));
-  char* p = buf;
-  if (r.is_negative) {
-    *p++ = '-';
-  }
+  // The sign without a branch: half of the numbers of a typical output are negative.
+  buf[0] = '-';
+  char* p = buf + (r.is_negative ? 1 : 0);
   if (!fixed) {  // d[.ddd]e+XX
     p[0] = first;
     p[1] = '.';
