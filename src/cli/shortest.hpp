@@ -90,6 +90,9 @@ inline void store8(char* p, std::uint64_t v) noexcept {
 inline char* shortest_chars(char* buf, double v) noexcept {
 #if defined(QUATREGION_CLI_DRAGONBOX)
   namespace d = detail_shortest;
+  if constexpr (std::endian::native != std::endian::little) {
+    return std::to_chars(buf, buf + 32, v).ptr;  // ascii8's digit order is little-endian's
+  }
   if (v == 0.0) {
     return std::to_chars(buf, buf + 32, v).ptr;  // "0" or "-0"
   }
