@@ -293,25 +293,37 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       }
     }
   }
-  /// The inverse of load9 (never streamed): 128-bit stores of scalars 0..7 of each record
-  /// (pairs of components by in-lane unpacks for double, two in-lane 4 x 4 transposes for
-  /// float), the ninth scalar of each record stored on its own. No store leaves the W
-  /// records. The 128-bit halves avoid every cross-lane shuffle: on AMD Zen 1, which splits
-  /// 256-bit operations, a vperm2f128 is 8 micro-ops, and quat -> matrix f64 ran 12 % faster
-  /// this way (docs/benchmarks.md, eighth pass). On Zen 3 an earlier measurement found the
-  /// pairs form no faster than the permutes (~9 cycles per element either way).
+  /// The inverse of load9 (never streamed). Double: the W records as 18 pairs of scalars,
+  /// each lane of a pair one in-lane shuffle of two component registers, stored by 128-bit
+  /// halves (the record boundaries fall inside pairs, so no scalar is stored on its own).
+  /// Float: scalars 0..7 of each record by two in-lane 4 x 4 transposes and 128-bit stores,
+  /// the ninth scalar of each record on its own. No store leaves the W records. The 128-bit
+  /// halves avoid every cross-lane shuffle: on AMD Zen 1, which splits 256-bit operations, a
+  /// vperm2f128 is 8 micro-ops, and quat -> matrix f64 ran 12 % faster this way
+  /// (docs/benchmarks.md, eighth pass); on Zen 3, 256-bit stores of the same pairs joined by
+  /// vperm2f128 measured 10 % slower than the 128-bit halves (tenth pass).
   template <bool Stream = false>
   QUATREGION_BATCH_ALWAYS_INLINE static void store9(const V (&in)[9], T* dst) noexcept {
     static_assert(!Stream, "store9 is never streamed");
     if constexpr (sizeof(T) == 8) {
-      for (std::size_t j = 0; j < 8; j += 2) {
-        store_pairs<9>(in[j], in[j + 1], j, dst);
+      // The 4 records are 36 contiguous scalars, 18 pairs at even offsets: records 0 and 2
+      // (low and high lane) start on a pair, records 1 and 3 one scalar into one, and the
+      // pair at 8 joins record 0's ninth scalar to record 1's first. Each pair of a lane is
+      // one in-lane shuffle of two component registers: 9 shuffles, 18 stores, and on a
+      // 16-byte aligned output no store splits a cache line.
+      const __m256d c[9] = {in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8]};
+      const __m256d p[9] = {
+          _mm256_unpacklo_pd(c[0], c[1]),         _mm256_unpacklo_pd(c[2], c[3]),
+          _mm256_unpacklo_pd(c[4], c[5]),         _mm256_unpacklo_pd(c[6], c[7]),
+          _mm256_shuffle_pd(c[8], c[0], 0b1010), _mm256_unpackhi_pd(c[1], c[2]),
+          _mm256_unpackhi_pd(c[3], c[4]),         _mm256_unpackhi_pd(c[5], c[6]),
+          _mm256_unpackhi_pd(c[7], c[8])};
+      for (std::size_t k = 0; k < 9; ++k) {
+        _mm_storeu_pd(dst + 2 * k, _mm256_castpd256_pd128(p[k]));
       }
-      const __m128d lo = _mm256_castpd256_pd128(in[8]), hi = _mm256_extractf128_pd(in[8], 1);
-      _mm_storel_pd(dst + 8, lo);
-      _mm_storeh_pd(dst + 17, lo);
-      _mm_storel_pd(dst + 26, hi);
-      _mm_storeh_pd(dst + 35, hi);
+      for (std::size_t k = 0; k < 9; ++k) {
+        _mm_storeu_pd(dst + 18 + 2 * k, _mm256_extractf128_pd(p[k], 1));
+      }
     } else {
       alignas(32) T ninth[W];
       in[8].store_aligned(ninth);
