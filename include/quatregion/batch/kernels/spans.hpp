@@ -610,6 +610,26 @@ std::size_t rotate_each(const T* q, const T* src, std::size_t n, T* dst) noexcep
   using V = vec<T, A>;
   mask<T, A> ok(true);
   std::size_t b = 0;
+  // |q|^2 of one register; lanes whose |q|^2 or |v|^2 leave the kernel's range clear `ok`
+  // (comparisons are false for NaN, and inf exceeds the ceiling).
+  const auto norm2 = [&](const V (&r)[4], const V (&v)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
+    const V n2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
+    const V v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    ok = ok & (n2 >= V(norm_floor<T>)) & (n2 <= V(norm_ceiling<T>)) & (v2 <= V(norm_ceiling<T>)) &
+         ((v2 == V(T(0))) | (v2 >= V(norm_floor<T>)));
+    return n2;
+  };
+  // The rotated vectors from s = 2 / |q|^2.
+  const auto rotated = [](const V (&r)[4], const V (&v)[3], const V& s,
+                          V (&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
+    const V &w = r[0], &x = r[1], &y = r[2], &z = r[3];
+    const V t0 = s * (y * v[2] - z * v[1]);
+    const V t1 = s * (z * v[0] - x * v[2]);
+    const V t2 = s * (x * v[1] - y * v[0]);
+    o[0] = v[0] + w * t0 + (y * t2 - z * t1);
+    o[1] = v[1] + w * t1 + (z * t0 - x * t2);
+    o[2] = v[2] + w * t2 + (x * t1 - y * t0);
+  };
   const auto block = [&]<store_mode M>(std::size_t cnt) QUATREGION_BATCH_LAMBDA_INLINE {
     V r[4];
     V v[3];
@@ -620,18 +640,9 @@ std::size_t rotate_each(const T* q, const T* src, std::size_t n, T* dst) noexcep
       X::load4(q + 4 * b, r);
       X::load3(src + 3 * b, v);
     }
-    const V &w = r[0], &x = r[1], &y = r[2], &z = r[3];
-    const V n2 = w * w + x * x + y * y + z * z;
-    const V v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    // Comparisons are false for NaN, and inf exceeds the ceiling: both leave `ok`.
-    ok = ok & (n2 >= V(norm_floor<T>)) & (n2 <= V(norm_ceiling<T>)) & (v2 <= V(norm_ceiling<T>)) &
-         ((v2 == V(T(0))) | (v2 >= V(norm_floor<T>)));
-    const V s = V(T(2)) / n2;
-    const V t0 = s * (y * v[2] - z * v[1]);
-    const V t1 = s * (z * v[0] - x * v[2]);
-    const V t2 = s * (x * v[1] - y * v[0]);
-    const V o[3] = {v[0] + w * t0 + (y * t2 - z * t1), v[1] + w * t1 + (z * t0 - x * t2),
-                    v[2] + w * t2 + (x * t1 - y * t0)};
+    const V s = V(T(2)) / norm2(r, v);
+    V o[3];
+    rotated(r, v, s, o);
     if constexpr (M == store_mode::partial) {
       store_aos<T, A, 3>(o, cnt, dst + 3 * b);
     } else {
@@ -639,6 +650,34 @@ std::size_t rotate_each(const T* q, const T* src, std::size_t n, T* dst) noexcep
     }
     b += cnt;
   };
+  // Chunks of C registers in passes, as quat2matrix: the norms, the C divisions back to
+  // back, then the products and the stores (the same operations on each lane).
+  constexpr std::size_t W = V::size;
+  constexpr std::size_t C = 4;  // 2, 4 and 8 measured; 4 best at f32 and f64 (Zen 3)
+  const auto chunk = [&]() QUATREGION_BATCH_LAMBDA_INLINE {
+    V r[C][4];
+    V v[C][3];
+    V s[C];
+    for (std::size_t k = 0; k < C; ++k) {
+      X::load4(q + 4 * (b + k * W), r[k]);
+      X::load3(src + 3 * (b + k * W), v[k]);
+      s[k] = norm2(r[k], v[k]);
+    }
+    for (std::size_t k = 0; k < C; ++k) {
+      s[k] = V(T(2)) / s[k];
+    }
+    for (std::size_t k = 0; k < C; ++k) {
+      V o[3];
+      rotated(r[k], v[k], s[k], o);
+      X::template store3<false>(o, dst + 3 * (b + k * W));
+    }
+    b += C * W;
+  };
+  if constexpr (!X::can_stream) {  // measured on AVX2; AVX-512 keeps its measured loop
+    while (b + C * W <= n) {
+      chunk();
+    }
+  }
   span_loop<A, T>(n, b, dst, 3 * sizeof(T), block);
   return xsimd::all(ok) ? 0U : 1U;
 }
