@@ -598,6 +598,21 @@ void rotate_one(const T* m, const T* src, std::size_t n, T* dst) noexcept {
     }
     b += cnt;
   };
+  if constexpr (requires(const V (&o)[3]) { X::store3x2(o, o, dst); }) {
+    constexpr std::size_t W = V::size;
+    while (b + 2 * W <= n) {
+      V v[2][3];
+      X::load3x2(src + 3 * b, v[0], v[1]);
+      V o[2][3];
+      for (std::size_t h = 0; h < 2; ++h) {
+        o[h][0] = xsimd::fma(m02, v[h][2], xsimd::fma(m01, v[h][1], m00 * v[h][0]));
+        o[h][1] = xsimd::fma(m12, v[h][2], xsimd::fma(m11, v[h][1], m10 * v[h][0]));
+        o[h][2] = xsimd::fma(m22, v[h][2], xsimd::fma(m21, v[h][1], m20 * v[h][0]));
+      }
+      X::store3x2(o[0], o[1], dst + 3 * b);
+      b += 2 * W;
+    }
+  }
   span_loop<A, T>(n, b, dst, 3 * sizeof(T), block);
 }
 
