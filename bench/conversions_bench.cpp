@@ -17,7 +17,8 @@
 //   scalar (rotate(q, v) per vector), eigen (Eigen's q * v per vector), eigen_matrix (Eigen's
 //   best route for one rotation: R = q.toRotationMatrix() once, then R * V on the 3 x N map),
 //   batch (batch::rotate(q, V)); and vector i by quaternion i: scalar_each, eigen_each
-//   (q[i] * v[i]), batch_each (batch::rotate(Q, V)).
+//   (q[i] * v[i]), batch_each (batch::rotate(Q, V)); copy, the memory floor of one rotation
+//   (the vectors memcpy'd).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -364,6 +365,17 @@ void register_rotate() {
     const qr::batch::thread_limit one(1);
     finish(s, n, [&] {
       qr::batch::rotate(std::span(q), std::span(v), std::span(out));
+      benchmark::DoNotOptimize(out.data());
+    });
+  });
+  // The memory floor of the one-rotation rows (as quat2matrix/copy): the vectors moved by the
+  // C library's memcpy.
+  reg("copy", [](benchmark::State& s) {
+    const auto n = static_cast<std::size_t>(s.range(0));
+    const auto& v = vectors<T>(n);
+    std::vector<V3> out(n, V3::Zero());
+    finish(s, n, [&] {
+      std::memcpy(out.data()->data(), v.data()->data(), n * sizeof(V3));
       benchmark::DoNotOptimize(out.data());
     });
   });
