@@ -573,7 +573,8 @@ void matrix2quat(const T* src, std::size_t n, T* dst) noexcept {
 /// transposed to registers of components, three fused multiply-adds per component (the same
 /// order in every path, so every thread count gives the same bits). Measured: reading the
 /// interleaved records directly with 15 masked unaligned loads per 3 registers (no
-/// transposes) was slower here (line-splitting loads), docs/benchmarks.md.
+/// transposes) was slower here (line-splitting loads), docs/benchmarks.md. On AVX2 the
+/// records move by 256-bit loads and stores, 4 registers per step (aos::load3x2/store3x2).
 template <class A, class T>
 void rotate_one(const T* m, const T* src, std::size_t n, T* dst) noexcept {
   using X = aos<T, A>;
@@ -600,17 +601,22 @@ void rotate_one(const T* m, const T* src, std::size_t n, T* dst) noexcept {
   };
   if constexpr (requires(const V (&o)[3]) { X::store3x2(o, o, dst); }) {
     constexpr std::size_t W = V::size;
-    while (b + 2 * W <= n) {
-      V v[2][3];
-      X::load3x2(src + 3 * b, v[0], v[1]);
-      V o[2][3];
-      for (std::size_t h = 0; h < 2; ++h) {
+    constexpr std::size_t U = 4;  // registers per step: 2, 4 and 8 measured, 4 best (Zen 3)
+    while (b + U * W <= n) {
+      V v[U][3];
+      for (std::size_t h = 0; h < U; h += 2) {
+        X::load3x2(src + 3 * (b + h * W), v[h], v[h + 1]);
+      }
+      V o[U][3];
+      for (std::size_t h = 0; h < U; ++h) {
         o[h][0] = xsimd::fma(m02, v[h][2], xsimd::fma(m01, v[h][1], m00 * v[h][0]));
         o[h][1] = xsimd::fma(m12, v[h][2], xsimd::fma(m11, v[h][1], m10 * v[h][0]));
         o[h][2] = xsimd::fma(m22, v[h][2], xsimd::fma(m21, v[h][1], m20 * v[h][0]));
       }
-      X::store3x2(o[0], o[1], dst + 3 * b);
-      b += 2 * W;
+      for (std::size_t h = 0; h < U; h += 2) {
+        X::store3x2(o[h], o[h + 1], dst + 3 * (b + h * W));
+      }
+      b += U * W;
     }
   }
   span_loop<A, T>(n, b, dst, 3 * sizeof(T), block);
