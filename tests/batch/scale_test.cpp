@@ -106,6 +106,47 @@ TEMPLATE_TEST_CASE("batch to_euler and to_matrix at every scale and level", "[ba
   }
 }
 
+TEMPLATE_TEST_CASE("batch to_matrix: a span whose only out-of-range elements are of one kind",
+                   "[batch][scaling]", float, double) {
+  // The kernel reports whether a piece holds an element it cannot scale, and only then does
+  // the driver redo such elements; in the mixed spans above a tiny element could report a
+  // piece whose huge ones the kernel had missed. Here each span holds everyday quaternions
+  // and one kind of abnormal element only (too small, too large, or not finite), at every
+  // position of a register.
+  using T = TestType;
+  using Q = quaternion<T>;
+  using L = std::numeric_limits<T>;
+  auto g = test::make_engine(112);
+  const T kinds[] = {L::denorm_min(), sizeof(T) == 8 ? T(1e-170) : T(1e-25F),
+                     sizeof(T) == 8 ? T(1e160) : T(1e20F), L::max() / T(2), L::infinity()};
+  for (const T s : kinds) {
+    for (std::size_t at = 0; at < 20; ++at) {
+      std::vector<Q> q;
+      for (std::size_t i = 0; i < 41; ++i) {
+        q.push_back(test::random_unit_quaternion<T>(g));
+      }
+      const Q u = q[at];
+      q[at] = Q::wxyz(s * u.w, s * u.x, s * u.y, s * u.z);
+      for (simd_level level : levels) {
+        std::vector<matrix3<T>> m(q.size());
+        REQUIRE(batch::to_matrix(q, m, level) == q.size());
+        INFO("scale " << s << " at " << at << " level " << batch::to_string(level));
+        if (std::isfinite(s)) {
+          REQUIRE(m[at].allFinite());
+        }
+        for (std::size_t i = 0; i < q.size(); ++i) {
+          const matrix3<T> ref = to_matrix(q[i]);
+          if (ref.allFinite()) {
+            CHECK((m[i] - ref).cwiseAbs().maxCoeff() <= bound<T>());
+          } else {
+            CHECK(!m[i].allFinite());  // not finite in, not finite out, as the scalar path
+          }
+        }
+      }
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE("batch Euler -> quaternion and convert reduce huge angles as the scalar path",
                    "[batch][scaling]", float, double) {
   using T = TestType;

@@ -350,15 +350,15 @@ QUATREGION_BATCH_ALWAYS_INLINE void quat_to_matrix_scaled(const vec<T, A>& w,
   m[8] = one - (xx + yy);
 }
 
-/// |q|^2 of one register; lanes outside [norm_floor, norm_ceiling] (or not finite) are added
-/// to `any_abnormal`.
+/// |q|^2 of one register; lanes outside [norm_floor, norm_ceiling] (or not finite) are
+/// cleared in `in_range` (comparisons are false for NaN, and inf exceeds the ceiling: two
+/// compares and two ands, where a separate non-finite test took three operations more).
 template <class T, class A>
 QUATREGION_BATCH_ALWAYS_INLINE vec<T, A> checked_norm2(const vec<T, A>& w, const vec<T, A> (&v)[3],
-                                                       mask<T, A>& any_abnormal) noexcept {
+                                                       mask<T, A>& in_range) noexcept {
   using V = vec<T, A>;
   const V n2 = w * w + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  any_abnormal = any_abnormal | non_finite_bits<T, A>(n2) | (n2 < V(norm_floor<T>)) |
-                 (n2 > V(norm_ceiling<T>));
+  in_range = in_range & (n2 >= V(norm_floor<T>)) & (n2 <= V(norm_ceiling<T>));
   return n2;
 }
 
@@ -367,9 +367,9 @@ QUATREGION_BATCH_ALWAYS_INLINE vec<T, A> checked_norm2(const vec<T, A>& w, const
 template <class T, class A>
 QUATREGION_BATCH_ALWAYS_INLINE void quat_to_matrix(const vec<T, A>& w, const vec<T, A> (&v)[3],
                                                    vec<T, A> (&m)[9],
-                                                   mask<T, A>& any_abnormal) noexcept {
+                                                   mask<T, A>& in_range) noexcept {
   using V = vec<T, A>;
-  quat_to_matrix_scaled<T, A>(w, v, V(T(2)) / checked_norm2<T, A>(w, v, any_abnormal), m);
+  quat_to_matrix_scaled<T, A>(w, v, V(T(2)) / checked_norm2<T, A>(w, v, in_range), m);
 }
 /// @return non-zero if some element's squared norm is outside [norm_floor, norm_ceiling]
 /// (its matrix is then the caller's to redo on the scalar path, which rescales exactly).
@@ -378,7 +378,7 @@ std::size_t quat2matrix(const T* src, std::size_t n, T* dst) noexcept {
   // dst: column-major 3x3 records, m(r, c) at r + 3 c (Eigen's storage of matrix3).
   using X = aos<T, A>;
   using V = vec<T, A>;
-  mask<T, A> bad(false);
+  mask<T, A> ok(true);
   std::size_t b = 0;
   const auto block = [&]<store_mode M>(std::size_t cnt) QUATREGION_BATCH_LAMBDA_INLINE {
     V q[4];
@@ -391,7 +391,7 @@ std::size_t quat2matrix(const T* src, std::size_t n, T* dst) noexcept {
     V v[3];
     split_quat<O, T, A>(q, w, v);
     V m[9];
-    quat_to_matrix<T, A>(w, v, m, bad);
+    quat_to_matrix<T, A>(w, v, m, ok);
     if constexpr (M == store_mode::partial) {
       store_aos<T, A, 9>(m, cnt, dst + 9 * b);
     } else {
@@ -416,7 +416,7 @@ std::size_t quat2matrix(const T* src, std::size_t n, T* dst) noexcept {
       V w;
       V v[3];
       split_quat<O, T, A>(q[k], w, v);
-      s[k] = checked_norm2<T, A>(w, v, bad);
+      s[k] = checked_norm2<T, A>(w, v, ok);
     }
     for (std::size_t k = 0; k < C; ++k) {
       s[k] = V(T(2)) / s[k];
@@ -446,7 +446,7 @@ std::size_t quat2matrix(const T* src, std::size_t n, T* dst) noexcept {
   if (b < n) {
     block.template operator()<store_mode::partial>(n - b);
   }
-  return xsimd::any(bad) ? 1U : 0U;
+  return xsimd::all(ok) ? 0U : 1U;
 }
 
 /// Shepperd/Markley on one register of column-major matrices: the four branches of
