@@ -266,11 +266,10 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
   /// where one rotation is applied: rotate_one). The 128-bit pieces that load3 and store3
   /// move one at a time are joined or split by one blend or vperm2f128 per 256 bits: 3
   /// loads or stores per register of records instead of 6 (measured, docs/benchmarks.md).
-  QUATREGION_BATCH_ALWAYS_INLINE static void load3x2(const T* src, V (&a)[3],
-                                                     V (&b)[3]) noexcept {
+  QUATREGION_BATCH_ALWAYS_INLINE static void load3x2(const T* src, V (&a)[3], V (&b)[3]) noexcept {
     if constexpr (sizeof(T) == 8) {
       // pairs at 0 2 4 | 6 8 10 of a triple: x0y0 z0x1 y1z1 | x2y2 z2x3 y3z3
-      const auto triple = [](const double* s, V (&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
+      const auto triple = [](const double* s, V(&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
         const __m256d m0 = _mm256_loadu_pd(s), m1 = _mm256_loadu_pd(s + 4),
                       m2 = _mm256_loadu_pd(s + 8);
         const __m256d p0 = _mm256_blend_pd(m0, m1, 0b1100);       // x0y0 | x2y2
@@ -284,7 +283,7 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       triple(src + 12, b);
     } else {
       // load3's ld_pair halves (records 0..3 | 4..7), from three 256-bit loads
-      const auto triple = [](const float* s, V (&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
+      const auto triple = [](const float* s, V(&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
         const __m256 l0 = _mm256_loadu_ps(s), l1 = _mm256_loadu_ps(s + 8),
                      l2 = _mm256_loadu_ps(s + 16);
         const __m256 m0 = _mm256_blend_ps(l0, l1, 0xF0);         // x0 y0 z0 x1 | x4 ..
@@ -303,7 +302,7 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
   QUATREGION_BATCH_ALWAYS_INLINE static void store3x2(const V (&a)[3], const V (&b)[3],
                                                       T* dst) noexcept {
     if constexpr (sizeof(T) == 8) {
-      const auto triple = [](const V (&in)[3], double* d) QUATREGION_BATCH_LAMBDA_INLINE {
+      const auto triple = [](const V(&in)[3], double* d) QUATREGION_BATCH_LAMBDA_INLINE {
         const __m256d x = in[0], y = in[1], z = in[2];
         const __m256d p0 = _mm256_unpacklo_pd(x, y);         // x0 y0 | x2 y2
         const __m256d p1 = _mm256_shuffle_pd(z, x, 0b1010);  // z0 x1 | z2 x3
@@ -315,7 +314,7 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       triple(a, dst);
       triple(b, dst + 12);
     } else {
-      const auto triple = [](const V (&in)[3], float* d) QUATREGION_BATCH_LAMBDA_INLINE {
+      const auto triple = [](const V(&in)[3], float* d) QUATREGION_BATCH_LAMBDA_INLINE {
         const __m256 x = in[0], y = in[1], z = in[2];
         const __m256 t0 = _mm256_unpacklo_ps(x, y);
         const __m256 t1 = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(1, 1, 0, 0));
@@ -384,12 +383,11 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       // one in-lane shuffle of two component registers: 9 shuffles, 18 stores, and on a
       // 16-byte aligned output no store splits a cache line.
       const __m256d c[9] = {in[0], in[1], in[2], in[3], in[4], in[5], in[6], in[7], in[8]};
-      const __m256d p[9] = {
-          _mm256_unpacklo_pd(c[0], c[1]),         _mm256_unpacklo_pd(c[2], c[3]),
-          _mm256_unpacklo_pd(c[4], c[5]),         _mm256_unpacklo_pd(c[6], c[7]),
-          _mm256_shuffle_pd(c[8], c[0], 0b1010), _mm256_unpackhi_pd(c[1], c[2]),
-          _mm256_unpackhi_pd(c[3], c[4]),         _mm256_unpackhi_pd(c[5], c[6]),
-          _mm256_unpackhi_pd(c[7], c[8])};
+      const __m256d p[9] = {_mm256_unpacklo_pd(c[0], c[1]),        _mm256_unpacklo_pd(c[2], c[3]),
+                            _mm256_unpacklo_pd(c[4], c[5]),        _mm256_unpacklo_pd(c[6], c[7]),
+                            _mm256_shuffle_pd(c[8], c[0], 0b1010), _mm256_unpackhi_pd(c[1], c[2]),
+                            _mm256_unpackhi_pd(c[3], c[4]),        _mm256_unpackhi_pd(c[5], c[6]),
+                            _mm256_unpackhi_pd(c[7], c[8])};
       for (std::size_t k = 0; k < 9; ++k) {
         _mm_storeu_pd(dst + 2 * k, _mm256_castpd256_pd128(p[k]));
       }

@@ -599,7 +599,7 @@ void rotate_one(const T* m, const T* src, std::size_t n, T* dst) noexcept {
     }
     b += cnt;
   };
-  if constexpr (requires(const V (&o)[3]) { X::store3x2(o, o, dst); }) {
+  if constexpr (requires(const V(&o)[3]) { X::store3x2(o, o, dst); }) {
     constexpr std::size_t W = V::size;
     constexpr std::size_t U = 4;  // registers per step: 2, 4 and 8 measured, 4 best (Zen 3)
     while (b + U * W <= n) {
@@ -633,7 +633,7 @@ std::size_t rotate_each(const T* q, const T* src, std::size_t n, T* dst) noexcep
   std::size_t b = 0;
   // |q|^2 of one register; lanes whose |q|^2 or |v|^2 leave the kernel's range clear `ok`
   // (comparisons are false for NaN, and inf exceeds the ceiling).
-  const auto norm2 = [&](const V (&r)[4], const V (&v)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
+  const auto norm2 = [&](const V(&r)[4], const V(&v)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
     const V n2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
     const V v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
     ok = ok & (n2 >= V(norm_floor<T>)) & (n2 <= V(norm_ceiling<T>)) & (v2 <= V(norm_ceiling<T>)) &
@@ -641,16 +641,16 @@ std::size_t rotate_each(const T* q, const T* src, std::size_t n, T* dst) noexcep
     return n2;
   };
   // The rotated vectors from s = 2 / |q|^2.
-  const auto rotated = [](const V (&r)[4], const V (&v)[3], const V& s,
-                          V (&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
-    const V &w = r[0], &x = r[1], &y = r[2], &z = r[3];
-    const V t0 = s * (y * v[2] - z * v[1]);
-    const V t1 = s * (z * v[0] - x * v[2]);
-    const V t2 = s * (x * v[1] - y * v[0]);
-    o[0] = v[0] + w * t0 + (y * t2 - z * t1);
-    o[1] = v[1] + w * t1 + (z * t0 - x * t2);
-    o[2] = v[2] + w * t2 + (x * t1 - y * t0);
-  };
+  const auto rotated = [](const V(&r)[4], const V(&v)[3], const V& s, V(&o)[3])
+                           QUATREGION_BATCH_LAMBDA_INLINE {
+                             const V &w = r[0], &x = r[1], &y = r[2], &z = r[3];
+                             const V t0 = s * (y * v[2] - z * v[1]);
+                             const V t1 = s * (z * v[0] - x * v[2]);
+                             const V t2 = s * (x * v[1] - y * v[0]);
+                             o[0] = v[0] + w * t0 + (y * t2 - z * t1);
+                             o[1] = v[1] + w * t1 + (z * t0 - x * t2);
+                             o[2] = v[2] + w * t2 + (x * t1 - y * t0);
+                           };
   const auto block = [&]<store_mode M>(std::size_t cnt) QUATREGION_BATCH_LAMBDA_INLINE {
     V r[4];
     V v[3];
