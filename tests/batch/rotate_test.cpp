@@ -134,6 +134,70 @@ TEMPLATE_TEST_CASE("batch rotate: out-of-range elements take the scalar path, in
   }
 }
 
+TEMPLATE_TEST_CASE("batch rotate: a span whose only out-of-range element is of one kind",
+                   "[batch][rotate]", float, double) {
+  // The kernel reports whether a span holds an element outside its range, and only then does
+  // the driver redo such elements. Above, several kinds share one span, so a check the
+  // kernel missed could hide behind another's report. Here one element of an everyday span
+  // is out of range in one way only, at every position of a register, in and out of place;
+  // a vector whose |v|^2 underflows to 0 is not zero (subnormal: the kernel's products would
+  // lose their precision).
+  using T = TestType;
+  using L = std::numeric_limits<T>;
+  auto g = test::make_engine(64);
+  const T huge = sizeof(T) == 8 ? T(1e160) : T(1e20F);
+  const T tiny = sizeof(T) == 8 ? T(1e-170) : T(1e-25F);
+  const T sub = std::numeric_limits<T>::denorm_min();
+  for (int kind = 0; kind < 6; ++kind) {
+    for (std::size_t at = 0; at < 20; ++at) {
+      std::vector<quaternion<T>> q(41);
+      std::vector<vector3<T>> v(41);
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        q[i] = test::random_unit_quaternion<T>(g);
+        v[i] = vector3<T>(T(i % 9) - T(4), T(0.5), T(1) / T(i + 1));
+      }
+      switch (kind) {
+        case 0:
+          q[at] = huge * q[at];
+          break;  // |q|^2 above the range
+        case 1:
+          q[at] = tiny * q[at];
+          break;  // below it
+        case 2:
+          v[at] = vector3<T>(huge, T(0), -huge);
+          break;  // |v|^2 above it
+        case 3:
+          v[at] = vector3<T>(tiny, tiny, T(0));
+          break;  // below it (not zero)
+        case 4:
+          q[at].x = L::max();
+          break;  // |q|^2 overflows
+        default:
+          v[at] = vector3<T>(T(3e5) * sub, -T(1e5) * sub, sub);
+          break;  // subnormal v
+      }
+      for (simd_level level : all_levels) {
+        INFO("kind " << kind << " at " << at << " level " << batch::to_string(level));
+        std::vector<vector3<T>> out(q.size());
+        REQUIRE(batch::rotate(std::span<const quaternion<T>>(q), std::span<const vector3<T>>(v),
+                              std::span(out), level) == q.size());
+        std::vector<vector3<T>> w = v;
+        batch::rotate(std::span<const quaternion<T>>(q), std::span<const vector3<T>>(w),
+                      std::span(w), level);
+        for (std::size_t i = 0; i < q.size(); ++i) {
+          INFO("element " << i);
+          const vector3<T> s = rotate(q[i], v[i]);
+          REQUIRE(s.allFinite());
+          CHECK((out[i] - s).cwiseAbs().maxCoeff() <= bound(s));
+          // relative too: the tiny and subnormal vectors' results keep their precision
+          CHECK((out[i] - s).norm() <= T(8) * L::epsilon() * s.norm());
+          CHECK(w[i] == out[i]);
+        }
+      }
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE("batch rotate: spans of several MiB (non-temporal stores, alignment prologue)",
                    "[batch][rotate]", float, double) {
   // Outputs of >= 4 MiB take the streaming path on AVX-512: start them at several

@@ -370,16 +370,21 @@ inline std::size_t batch_rotate(std::span<const quaternion<T>> q, std::span<cons
   const std::size_t n = batch_count(q.size() < v.size() ? q.size() : v.size(), out.size());
   const batch_ops<T>* ops = batch_select<T>(level);
   // The kernel's 2 / |q|^2 and products need |q|^2 within [norm_floor, norm_ceiling] and
-  // |v|^2 below norm_ceiling (and not tiny but non-zero); the (rare) elements outside take the
-  // scalar rotate, which rescales exactly, and every other element the kernel, so each
+  // |v|^2 below norm_ceiling (and at least norm_floor, or v zero); the (rare) elements outside take
+  // the scalar rotate, which rescales exactly, and every other element the kernel, so each
   // element's bits do not depend on its neighbours, the piece cuts or in-place use. Out of
   // place, the kernel runs first and says whether the piece held such an element (v is still
   // intact for the fix-up); in place (out overlaps v), a scan decides first and the kernel
   // runs over the stretches between such elements.
+  // |v|^2 below norm_floor is out of range unless v is exactly zero (a v whose |v|^2
+  // underflows to 0 may be subnormal, where the kernel's products lose precision).
+  const auto zero_vector = [&](std::size_t i) noexcept {
+    return (v[i].x() == T(0)) & (v[i].y() == T(0)) & (v[i].z() == T(0));
+  };
   const auto in_range = [&](std::size_t i) noexcept {
     const T v2 = v[i].squaredNorm();
     return !batch_norm_abnormal(q[i]) && finite_bits(v2) && v2 <= norm_ceiling<T> &&
-           (v2 == T(0) || v2 >= norm_floor<T>);
+           (v2 >= norm_floor<T> || zero_vector(i));
   };
   const auto addr = [](const vector3<T>* p) { return reinterpret_cast<std::uintptr_t>(p); };
   const bool overlap =
@@ -412,7 +417,7 @@ inline std::size_t batch_rotate(std::span<const quaternion<T>> q, std::span<cons
             static_cast<unsigned>(n2 >= norm_floor<T>) &
             static_cast<unsigned>(n2 <= norm_ceiling<T>) &
             static_cast<unsigned>(v2 <= norm_ceiling<T>) &
-            static_cast<unsigned>((v2 == T(0)) | (v2 >= norm_floor<T>));
+            static_cast<unsigned>((v2 >= norm_floor<T>) | zero_vector(i));
     }
     if (ok != 0) {
       if (e > b) {

@@ -636,8 +636,11 @@ std::size_t rotate_each(const T* q, const T* src, std::size_t n, T* dst) noexcep
   const auto norm2 = [&](const V(&r)[4], const V(&v)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
     const V n2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3];
     const V v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    // |v|^2 below the floor is out of range unless v is exactly zero: a v whose |v|^2
+    // underflows to 0 can still be subnormal, where the products lose their precision.
+    const V zero(T(0));
     ok = ok & (n2 >= V(norm_floor<T>)) & (n2 <= V(norm_ceiling<T>)) & (v2 <= V(norm_ceiling<T>)) &
-         ((v2 == V(T(0))) | (v2 >= V(norm_floor<T>)));
+         ((v2 >= V(norm_floor<T>)) | ((v[0] == zero) & (v[1] == zero) & (v[2] == zero)));
     return n2;
   };
   // The rotated vectors from s = 2 / |q|^2.
