@@ -262,19 +262,21 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       st_pair(dst + 8, dst + 20, m2);
     }
   }
-  /// 2 W records of 3 scalars <-> two register triples by 256-bit loads and stores (used
-  /// where one rotation is applied: rotate_one). The 128-bit pieces that load3 and store3
-  /// move one at a time are joined or split by one blend or vperm2f128 per 256 bits: 3
-  /// loads or stores per register of records instead of 6 (measured, docs/benchmarks.md).
+  /// 2 W records of 3 scalars <-> two register triples (used where one rotation is applied:
+  /// rotate_one). Of the three 128-bit pieces per lane that load3 and store3 move one at a
+  /// time, two sit in one 256-bit word with a blend (for doubles: x0y0 | x2y2 is bytes 0-15
+  /// and 48-63 of the 96, inside the words at 0 and 32), so two 256-bit loads and a blend
+  /// replace four 128-bit loads and two inserts, and one 256-bit store replaces two; the third
+  /// piece keeps its 128-bit halves. No cross-lane shuffle (Zen 1 runs vperm2f128 as 8
+  /// micro-ops, docs/benchmarks.md): 4 loads or stores per register of records instead of 6.
   QUATREGION_BATCH_ALWAYS_INLINE static void load3x2(const T* src, V (&a)[3], V (&b)[3]) noexcept {
     if constexpr (sizeof(T) == 8) {
       // pairs at 0 2 4 | 6 8 10 of a triple: x0y0 z0x1 y1z1 | x2y2 z2x3 y3z3
       const auto triple = [](const double* s, V(&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
-        const __m256d m0 = _mm256_loadu_pd(s), m1 = _mm256_loadu_pd(s + 4),
-                      m2 = _mm256_loadu_pd(s + 8);
-        const __m256d p0 = _mm256_blend_pd(m0, m1, 0b1100);       // x0y0 | x2y2
-        const __m256d p1 = _mm256_permute2f128_pd(m0, m2, 0x21);  // z0x1 | z2x3
-        const __m256d p2 = _mm256_blend_pd(m1, m2, 0b1100);       // y1z1 | y3z3
+        const __m256d m0 = _mm256_loadu_pd(s), m2 = _mm256_loadu_pd(s + 8);
+        const __m256d p0 = _mm256_blend_pd(m0, _mm256_loadu_pd(s + 4), 0b1100);  // x0y0 | x2y2
+        const __m256d p1 = ld_pair(s + 2, s + 8);                                // z0x1 | z2x3
+        const __m256d p2 = _mm256_blend_pd(_mm256_loadu_pd(s + 4), m2, 0b1100);  // y1z1 | y3z3
         o[0] = V(_mm256_shuffle_pd(p0, p1, 0b1010));
         o[1] = V(_mm256_shuffle_pd(p0, p2, 0b0101));
         o[2] = V(_mm256_shuffle_pd(p1, p2, 0b1010));
@@ -282,13 +284,13 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       triple(src, a);
       triple(src + 12, b);
     } else {
-      // load3's ld_pair halves (records 0..3 | 4..7), from three 256-bit loads
+      // load3's ld_pair halves (records 0..3 | 4..7)
       const auto triple = [](const float* s, V(&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
-        const __m256 l0 = _mm256_loadu_ps(s), l1 = _mm256_loadu_ps(s + 8),
-                     l2 = _mm256_loadu_ps(s + 16);
-        const __m256 m0 = _mm256_blend_ps(l0, l1, 0xF0);         // x0 y0 z0 x1 | x4 ..
-        const __m256 m1 = _mm256_permute2f128_ps(l0, l2, 0x21);  // y1 z1 x2 y2 | y5 ..
-        const __m256 m2 = _mm256_blend_ps(l1, l2, 0xF0);         // z2 x3 y3 z3 | z6 ..
+        const __m256 l1 = _mm256_loadu_ps(s + 8);
+        const __m256 m0 = _mm256_blend_ps(_mm256_loadu_ps(s), l1, 0xF0);  // x0 y0 z0 x1 | x4 ..
+        const __m256 m1 = ld_pair(s + 4, s + 16);                         // y1 z1 x2 y2 | y5 ..
+        const __m256 m2 =
+            _mm256_blend_ps(l1, _mm256_loadu_ps(s + 16), 0xF0);  // z2 x3 y3 z3 | z6 ..
         const __m256 xy = _mm256_shuffle_ps(m1, m2, _MM_SHUFFLE(2, 1, 3, 2));
         const __m256 yz = _mm256_shuffle_ps(m0, m1, _MM_SHUFFLE(1, 0, 2, 1));
         o[0] = V(_mm256_shuffle_ps(m0, xy, _MM_SHUFFLE(2, 0, 3, 0)));
@@ -307,9 +309,11 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
         const __m256d p0 = _mm256_unpacklo_pd(x, y);         // x0 y0 | x2 y2
         const __m256d p1 = _mm256_shuffle_pd(z, x, 0b1010);  // z0 x1 | z2 x3
         const __m256d p2 = _mm256_unpackhi_pd(y, z);         // y1 z1 | y3 z3
-        _mm256_storeu_pd(d, _mm256_permute2f128_pd(p0, p1, 0x20));
+        _mm_storeu_pd(d, _mm256_castpd256_pd128(p0));
+        _mm_storeu_pd(d + 2, _mm256_castpd256_pd128(p1));
         _mm256_storeu_pd(d + 4, _mm256_blend_pd(p2, p0, 0b1100));
-        _mm256_storeu_pd(d + 8, _mm256_permute2f128_pd(p1, p2, 0x31));
+        _mm_storeu_pd(d + 8, _mm256_extractf128_pd(p1, 1));
+        _mm_storeu_pd(d + 10, _mm256_extractf128_pd(p2, 1));
       };
       triple(a, dst);
       triple(b, dst + 12);
@@ -325,9 +329,11 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
         const __m256 m0 = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(2, 0, 1, 0));  // x0 y0 z0 x1 |
         const __m256 m1 = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(1, 0, 2, 0));  // y1 z1 x2 y2 |
         const __m256 m2 = _mm256_shuffle_ps(t4, t5, _MM_SHUFFLE(3, 2, 2, 0));  // z2 x3 y3 z3 |
-        _mm256_storeu_ps(d, _mm256_permute2f128_ps(m0, m1, 0x20));
+        _mm_storeu_ps(d, _mm256_castps256_ps128(m0));
+        _mm_storeu_ps(d + 4, _mm256_castps256_ps128(m1));
         _mm256_storeu_ps(d + 8, _mm256_blend_ps(m2, m0, 0xF0));
-        _mm256_storeu_ps(d + 16, _mm256_permute2f128_ps(m1, m2, 0x31));
+        _mm_storeu_ps(d + 16, _mm256_extractf128_ps(m1, 1));
+        _mm_storeu_ps(d + 20, _mm256_extractf128_ps(m2, 1));
       };
       triple(a, dst);
       triple(b, dst + 24);
