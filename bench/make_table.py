@@ -8,7 +8,8 @@ row; with repetitions the `_median` aggregates are used, otherwise the single ru
 are same-run: eigen/batch and scalar/batch (how many times faster batch is), and
 fastmath/batch; xyzw/batch (scalar-last over scalar-first, 1.0 = same speed) and batch/mt
 (speed-up of the threaded call). A second table puts the matrix rows beside their memory
-floor (the `copy` rows: the same records read and written with no arithmetic): copy/batch
+floor (the `copy` rows: the same records read and written with no arithmetic; for rotate by
+one quaternion, the vectors memcpy'd, beside Eigen's best route): copy/batch
 (1.00 = the batch call runs at the floor) and eigen/copy (the most any kernel could be ahead
 of Eigen). A third gives BM_rotate rows: Eigen's best route against batch, for one rotation
 and for vector i by quaternion i. The header names the machine (CPU model from /proc/cpuinfo when the JSON
@@ -104,7 +105,11 @@ def main():
         for key in floor:
             r = rows[key]
             cp, bt, e = r.get("copy"), r.get("batch"), r.get("eigen")
-            print(f"| {key[0]} | {key[1]} | {key[3]} | {fmt(cp)} | {fmt(bt)} | {fmt(e)} | {ratio2(cp, bt)} | {ratio(e, cp)} |")
+            name = key[0]
+            if name == "rotate":  # one rotation: Eigen's best route (q * v or R * V)
+                e = min((x for x in (r.get("eigen"), r.get("eigen_matrix")) if x is not None), default=None)
+                name = "rotate (one q)"
+            print(f"| {name} | {key[1]} | {key[3]} | {fmt(cp)} | {fmt(bt)} | {fmt(e)} | {ratio2(cp, bt)} | {ratio(e, cp)} |")
     rot = {k: v for k, v in rows.items() if k[0] == "rotate"}
     if rot:
         print()
