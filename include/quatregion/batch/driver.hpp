@@ -378,13 +378,14 @@ inline std::size_t batch_rotate(std::span<const quaternion<T>> q, std::span<cons
   // runs over the stretches between such elements.
   // |v|^2 below norm_floor is out of range unless v is exactly zero (a v whose |v|^2
   // underflows to 0 may be subnormal, where the kernel's products lose precision).
-  const auto zero_vector = [&](std::size_t i) noexcept {
-    return (v[i].x() == T(0)) & (v[i].y() == T(0)) & (v[i].z() == T(0));
+  const auto zero_vector = [&](std::size_t i) noexcept -> unsigned {  // branch-free for the scan
+    return static_cast<unsigned>(v[i].x() == T(0)) & static_cast<unsigned>(v[i].y() == T(0)) &
+           static_cast<unsigned>(v[i].z() == T(0));
   };
   const auto in_range = [&](std::size_t i) noexcept {
     const T v2 = v[i].squaredNorm();
     return !batch_norm_abnormal(q[i]) && finite_bits(v2) && v2 <= norm_ceiling<T> &&
-           (v2 >= norm_floor<T> || zero_vector(i));
+           (v2 >= norm_floor<T> || zero_vector(i) != 0);
   };
   const auto addr = [](const vector3<T>* p) { return reinterpret_cast<std::uintptr_t>(p); };
   const bool overlap =
@@ -417,7 +418,7 @@ inline std::size_t batch_rotate(std::span<const quaternion<T>> q, std::span<cons
             static_cast<unsigned>(n2 >= norm_floor<T>) &
             static_cast<unsigned>(n2 <= norm_ceiling<T>) &
             static_cast<unsigned>(v2 <= norm_ceiling<T>) &
-            static_cast<unsigned>((v2 >= norm_floor<T>) | zero_vector(i));
+            (static_cast<unsigned>(v2 >= norm_floor<T>) | zero_vector(i));
     }
     if (ok != 0) {
       if (e > b) {
