@@ -106,19 +106,25 @@ TEMPLATE_TEST_CASE("batch to_euler and to_matrix at every scale and level", "[ba
   }
 }
 
-TEMPLATE_TEST_CASE("batch to_matrix: a span whose only out-of-range elements are of one kind",
-                   "[batch][scaling]", float, double) {
-  // The kernel reports whether a piece holds an element it cannot scale, and only then does
+TEMPLATE_TEST_CASE(
+    "batch to_matrix and to_euler: a span whose only out-of-range element is of one kind",
+    "[batch][scaling]", float, double) {
+  // The kernels report whether a piece holds an element they cannot scale, and only then does
   // the driver redo such elements; in the mixed spans above a tiny element could report a
-  // piece whose huge ones the kernel had missed. Here each span holds everyday quaternions
-  // and one kind of abnormal element only (too small, too large, or not finite), at every
+  // piece whose huge ones a kernel had missed. Here each span holds everyday quaternions and
+  // one abnormal element of one kind only (too small, too large, not finite), at every
   // position of a register.
   using T = TestType;
   using Q = quaternion<T>;
   using L = std::numeric_limits<T>;
   auto g = test::make_engine(112);
-  const T kinds[] = {L::denorm_min(), sizeof(T) == 8 ? T(1e-170) : T(1e-25F),
-                     sizeof(T) == 8 ? T(1e160) : T(1e20F), L::max() / T(2), L::infinity()};
+  const T kinds[] = {L::denorm_min(),
+                     sizeof(T) == 8 ? T(1e-170) : T(1e-25F),
+                     sizeof(T) == 8 ? T(1e160) : T(1e20F),
+                     L::max() / T(2),
+                     L::infinity(),
+                     L::quiet_NaN()};
+  const euler_convention conv = parse_convention("ZYX").value();
   for (const T s : kinds) {
     for (std::size_t at = 0; at < 20; ++at) {
       std::vector<Q> q;
@@ -130,16 +136,27 @@ TEMPLATE_TEST_CASE("batch to_matrix: a span whose only out-of-range elements are
       for (simd_level level : levels) {
         std::vector<matrix3<T>> m(q.size());
         REQUIRE(batch::to_matrix(q, m, level) == q.size());
+        std::vector<euler_angles<T>> e(q.size());
+        std::vector<euler_status> st(q.size());
+        REQUIRE(batch::to_euler(q, conv, e, st, {}, {}, level) == q.size());
         INFO("scale " << s << " at " << at << " level " << batch::to_string(level));
         if (std::isfinite(s)) {
           REQUIRE(m[at].allFinite());
         }
         for (std::size_t i = 0; i < q.size(); ++i) {
+          INFO("element " << i);
           const matrix3<T> ref = to_matrix(q[i]);
           if (ref.allFinite()) {
             CHECK((m[i] - ref).cwiseAbs().maxCoeff() <= bound<T>());
           } else {
             CHECK(!m[i].allFinite());  // not finite in, not finite out, as the scalar path
+          }
+          const euler_result<T> er = to_euler(q[i], conv);
+          REQUIRE(st[i] == er.status);
+          if (er.ok()) {
+            CHECK(rotation_distance(to_quaternion(e[i], conv), q[i]) <= bound<T>());
+          } else {
+            CHECK(e[i] == euler_angles<T>{});
           }
         }
       }
