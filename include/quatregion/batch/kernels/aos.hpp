@@ -160,14 +160,27 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
   QUATREGION_BATCH_ALWAYS_INLINE static __m256 ld_pair(const float* lo, const float* hi) noexcept {
     return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(lo)), _mm_loadu_ps(hi), 1);
   }
+  /// One lane of v to memory.
+  QUATREGION_BATCH_ALWAYS_INLINE static void st_low(double* p, __m256d v) noexcept {
+    _mm_storeu_pd(p, _mm256_castpd256_pd128(v));
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static void st_low(float* p, __m256 v) noexcept {
+    _mm_storeu_ps(p, _mm256_castps256_ps128(v));
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static void st_high(double* p, __m256d v) noexcept {
+    _mm_storeu_pd(p, _mm256_extractf128_pd(v, 1));
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static void st_high(float* p, __m256 v) noexcept {
+    _mm_storeu_ps(p, _mm256_extractf128_ps(v, 1));
+  }
   /// The inverse of ld_pair: the low lane to `lo`, the high lane to `hi`.
   QUATREGION_BATCH_ALWAYS_INLINE static void st_pair(double* lo, double* hi, __m256d v) noexcept {
-    _mm_storeu_pd(lo, _mm256_castpd256_pd128(v));
-    _mm_storeu_pd(hi, _mm256_extractf128_pd(v, 1));
+    st_low(lo, v);
+    st_high(hi, v);
   }
   QUATREGION_BATCH_ALWAYS_INLINE static void st_pair(float* lo, float* hi, __m256 v) noexcept {
-    _mm_storeu_ps(lo, _mm256_castps256_ps128(v));
-    _mm_storeu_ps(hi, _mm256_extractf128_ps(v, 1));
+    st_low(lo, v);
+    st_high(hi, v);
   }
   /// Scalars (j, j + 1) of the W = 4 double records at `src` (stride `S`) -> the registers of
   /// components j and j + 1, in record order: two ld_pair and two in-lane unpacks.
@@ -215,129 +228,111 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
       }
     }
   }
-  /// W records of 3 scalars -> 3 registers by 128-bit loads (ld_pair) and in-lane shuffles,
-  /// with no cross-lane shuffle: 3 (double) or 5 (float) shuffles for W records.
-  QUATREGION_BATCH_ALWAYS_INLINE static void load3(const T* src, V (&out)[3]) noexcept {
-    if constexpr (sizeof(T) == 8) {
-      const __m256d a = ld_pair(src, src + 6);       // x0 y0 | x2 y2
-      const __m256d b = ld_pair(src + 2, src + 8);   // z0 x1 | z2 x3
-      const __m256d c = ld_pair(src + 4, src + 10);  // y1 z1 | y3 z3
-      out[0] = V(_mm256_shuffle_pd(a, b, 0b1010));
-      out[1] = V(_mm256_shuffle_pd(a, c, 0b0101));
-      out[2] = V(_mm256_shuffle_pd(b, c, 0b1010));
-    } else {
-      // Records 0..3 to the low halves, 4..7 to the high halves; then per 128-bit lane the
-      // SSE deinterleave of four 3-float records.
-      const __m256 m0 = ld_pair(src, src + 12);                              // x0 y0 z0 x1 | x4 ..
-      const __m256 m1 = ld_pair(src + 4, src + 16);                          // y1 z1 x2 y2 | y5 ..
-      const __m256 m2 = ld_pair(src + 8, src + 20);                          // z2 x3 y3 z3 | z6 ..
-      const __m256 xy = _mm256_shuffle_ps(m1, m2, _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
-      const __m256 yz = _mm256_shuffle_ps(m0, m1, _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
-      out[0] = V(_mm256_shuffle_ps(m0, xy, _MM_SHUFFLE(2, 0, 3, 0)));
+  /// 256-bit registers of T (for the pieces of 3-scalar records below).
+  using R = typename V::register_type;
+  /// Scalars per 128-bit piece.
+  static constexpr std::size_t P = 16 / sizeof(T);
+  /// W records of 3 scalars are 6 pieces of 128 bits: piece k (k < 3) of the low-lane records
+  /// and piece k of the high-lane ones (at 3 + k). pieces3 makes them from the components by
+  /// in-lane shuffles only (register k: piece k low, piece 3 + k high); from_pieces3 is its
+  /// inverse. 3 (double) or 9 (float) shuffles one way, 3 or 5 the other.
+  QUATREGION_BATCH_ALWAYS_INLINE static void from_pieces3(const R (&m)[3], V (&out)[3]) noexcept {
+    if constexpr (sizeof(T) == 8) {  // x0y0 | x2y2, z0x1 | z2x3, y1z1 | y3z3
+      out[0] = V(_mm256_shuffle_pd(m[0], m[1], 0b1010));
+      out[1] = V(_mm256_shuffle_pd(m[0], m[2], 0b0101));
+      out[2] = V(_mm256_shuffle_pd(m[1], m[2], 0b1010));
+    } else {  // per lane the SSE deinterleave of four 3-float records
+      const __m256 xy = _mm256_shuffle_ps(m[1], m[2], _MM_SHUFFLE(2, 1, 3, 2));  // x2 y2 x3 y3
+      const __m256 yz = _mm256_shuffle_ps(m[0], m[1], _MM_SHUFFLE(1, 0, 2, 1));  // y0 z0 y1 z1
+      out[0] = V(_mm256_shuffle_ps(m[0], xy, _MM_SHUFFLE(2, 0, 3, 0)));
       out[1] = V(_mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)));
-      out[2] = V(_mm256_shuffle_ps(yz, m2, _MM_SHUFFLE(3, 0, 3, 1)));
+      out[2] = V(_mm256_shuffle_ps(yz, m[2], _MM_SHUFFLE(3, 0, 3, 1)));
     }
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static void pieces3(const V (&in)[3], R (&m)[3]) noexcept {
+    const R x = in[0], y = in[1], z = in[2];
+    if constexpr (sizeof(T) == 8) {
+      m[0] = _mm256_unpacklo_pd(x, y);         // x0 y0 | x2 y2
+      m[1] = _mm256_shuffle_pd(z, x, 0b1010);  // z0 x1 | z2 x3
+      m[2] = _mm256_unpackhi_pd(y, z);         // y1 z1 | y3 z3
+    } else {
+      const __m256 a = _mm256_unpacklo_ps(x, y);                          // x0 y0 x1 y1
+      const __m256 b = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(1, 1, 0, 0));  // z0 z0 x1 x1
+      const __m256 c = _mm256_shuffle_ps(y, z, _MM_SHUFFLE(1, 1, 1, 1));  // y1 y1 z1 z1
+      const __m256 d = _mm256_unpackhi_ps(x, y);                          // x2 y2 x3 y3
+      const __m256 e = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(3, 3, 2, 2));  // z2 z2 x3 x3
+      const __m256 g = _mm256_unpackhi_ps(y, z);                          // y2 z2 y3 z3
+      m[0] = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 1, 0));            // x0 y0 z0 x1
+      m[1] = _mm256_shuffle_ps(c, d, _MM_SHUFFLE(1, 0, 2, 0));            // y1 z1 x2 y2
+      m[2] = _mm256_shuffle_ps(e, g, _MM_SHUFFLE(3, 2, 2, 0));            // z2 x3 y3 z3
+    }
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static R ld256(const double* p) noexcept {
+    return _mm256_loadu_pd(p);
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static R ld256(const float* p) noexcept {
+    return _mm256_loadu_ps(p);
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static void st256(double* p, __m256d v) noexcept {
+    _mm256_storeu_pd(p, v);
+  }
+  QUATREGION_BATCH_ALWAYS_INLINE static void st256(float* p, __m256 v) noexcept {
+    _mm256_storeu_ps(p, v);
+  }
+  /// The low lane of a, the high lane of b (a blend: no shuffle).
+  QUATREGION_BATCH_ALWAYS_INLINE static R low_high(const R& a, const R& b) noexcept {
+    if constexpr (sizeof(T) == 8) {
+      return _mm256_blend_pd(a, b, 0b1100);
+    } else {
+      return _mm256_blend_ps(a, b, 0xF0);
+    }
+  }
+
+  /// W records of 3 scalars -> 3 registers: the 6 pieces by 128-bit loads (ld_pair, no
+  /// cross-lane shuffle) and from_pieces3.
+  QUATREGION_BATCH_ALWAYS_INLINE static void load3(const T* src, V (&out)[3]) noexcept {
+    const R m[3] = {ld_pair(src, src + 3 * P), ld_pair(src + P, src + 4 * P),
+                    ld_pair(src + 2 * P, src + 5 * P)};
+    from_pieces3(m, out);
   }
   /// The inverse of load3.
   template <bool Stream = false>
   QUATREGION_BATCH_ALWAYS_INLINE static void store3(const V (&in)[3], T* dst) noexcept {
-    if constexpr (sizeof(T) == 8) {
-      const __m256d x = in[0], y = in[1], z = in[2];
-      st_pair(dst, dst + 6, _mm256_unpacklo_pd(x, y));             // x0 y0 | x2 y2
-      st_pair(dst + 2, dst + 8, _mm256_shuffle_pd(z, x, 0b1010));  // z0 x1 | z2 x3
-      st_pair(dst + 4, dst + 10, _mm256_unpackhi_pd(y, z));        // y1 z1 | y3 z3
-    } else {
-      const __m256 x = in[0], y = in[1], z = in[2];
-      const __m256 a = _mm256_unpacklo_ps(x, y);                           // x0 y0 x1 y1
-      const __m256 b = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(1, 1, 0, 0));   // z0 z0 x1 x1
-      const __m256 c = _mm256_shuffle_ps(y, z, _MM_SHUFFLE(1, 1, 1, 1));   // y1 y1 z1 z1
-      const __m256 d = _mm256_unpackhi_ps(x, y);                           // x2 y2 x3 y3
-      const __m256 e = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(3, 3, 2, 2));   // z2 z2 x3 x3
-      const __m256 g = _mm256_unpackhi_ps(y, z);                           // y2 z2 y3 z3
-      const __m256 m0 = _mm256_shuffle_ps(a, b, _MM_SHUFFLE(2, 0, 1, 0));  // x0 y0 z0 x1
-      const __m256 m1 = _mm256_shuffle_ps(c, d, _MM_SHUFFLE(1, 0, 2, 0));  // y1 z1 x2 y2
-      const __m256 m2 = _mm256_shuffle_ps(e, g, _MM_SHUFFLE(3, 2, 2, 0));  // z2 x3 y3 z3
-      st_pair(dst, dst + 12, m0);
-      st_pair(dst + 4, dst + 16, m1);
-      st_pair(dst + 8, dst + 20, m2);
+    R m[3];
+    pieces3(in, m);
+    for (std::size_t k = 0; k < 3; ++k) {
+      st_pair(dst + k * P, dst + (3 + k) * P, m[k]);
     }
   }
   /// 2 W records of 3 scalars <-> two register triples (used where one rotation is applied:
-  /// rotate_one). Of the three 128-bit pieces per lane that load3 and store3 move one at a
-  /// time, two sit in one 256-bit word with a blend (for doubles: x0y0 | x2y2 is bytes 0-15
-  /// and 48-63 of the 96, inside the words at 0 and 32), so two 256-bit loads and a blend
-  /// replace four 128-bit loads and two inserts, and one 256-bit store replaces two; the third
-  /// piece keeps its 128-bit halves. No cross-lane shuffle (Zen 1 runs vperm2f128 as 8
-  /// micro-ops, docs/benchmarks.md): 4 loads or stores per register of records instead of 6.
+  /// rotate_one). Pieces 2j and 2j + 1 are one 256-bit word in memory, a register's two
+  /// pieces (k and 3 + k) are not: the loads take words 0, 1 and 2 whole and blend register 0
+  /// (pieces 0 and 3) and register 2 (pieces 2 and 5) out of them, register 1 by 128-bit
+  /// loads; the stores write pieces 2 and 3 as one word (a blend of registers 2 and 0) and the
+  /// other four by 128-bit halves. No cross-lane shuffle (Zen 1 runs vperm2f128 as 8
+  /// micro-ops, docs/benchmarks.md): 5 loads or stores per register of records instead of 6.
   QUATREGION_BATCH_ALWAYS_INLINE static void load3x2(const T* src, V (&a)[3], V (&b)[3]) noexcept {
-    if constexpr (sizeof(T) == 8) {
-      // pairs at 0 2 4 | 6 8 10 of a triple: x0y0 z0x1 y1z1 | x2y2 z2x3 y3z3
-      const auto triple = [](const double* s, V(&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
-        const __m256d m0 = _mm256_loadu_pd(s), m2 = _mm256_loadu_pd(s + 8);
-        const __m256d p0 = _mm256_blend_pd(m0, _mm256_loadu_pd(s + 4), 0b1100);  // x0y0 | x2y2
-        const __m256d p1 = ld_pair(s + 2, s + 8);                                // z0x1 | z2x3
-        const __m256d p2 = _mm256_blend_pd(_mm256_loadu_pd(s + 4), m2, 0b1100);  // y1z1 | y3z3
-        o[0] = V(_mm256_shuffle_pd(p0, p1, 0b1010));
-        o[1] = V(_mm256_shuffle_pd(p0, p2, 0b0101));
-        o[2] = V(_mm256_shuffle_pd(p1, p2, 0b1010));
-      };
-      triple(src, a);
-      triple(src + 12, b);
-    } else {
-      // load3's ld_pair halves (records 0..3 | 4..7)
-      const auto triple = [](const float* s, V(&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
-        const __m256 l1 = _mm256_loadu_ps(s + 8);
-        const __m256 m0 = _mm256_blend_ps(_mm256_loadu_ps(s), l1, 0xF0);  // x0 y0 z0 x1 | x4 ..
-        const __m256 m1 = ld_pair(s + 4, s + 16);                         // y1 z1 x2 y2 | y5 ..
-        const __m256 m2 =
-            _mm256_blend_ps(l1, _mm256_loadu_ps(s + 16), 0xF0);  // z2 x3 y3 z3 | z6 ..
-        const __m256 xy = _mm256_shuffle_ps(m1, m2, _MM_SHUFFLE(2, 1, 3, 2));
-        const __m256 yz = _mm256_shuffle_ps(m0, m1, _MM_SHUFFLE(1, 0, 2, 1));
-        o[0] = V(_mm256_shuffle_ps(m0, xy, _MM_SHUFFLE(2, 0, 3, 0)));
-        o[1] = V(_mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)));
-        o[2] = V(_mm256_shuffle_ps(yz, m2, _MM_SHUFFLE(3, 0, 3, 1)));
-      };
-      triple(src, a);
-      triple(src + 24, b);
-    }
+    const auto triple = [](const T* s, V(&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
+      const R w1 = ld256(s + 2 * P);  // pieces 2 and 3
+      const R m[3] = {low_high(ld256(s), w1), ld_pair(s + P, s + 4 * P),
+                      low_high(w1, ld256(s + 4 * P))};
+      from_pieces3(m, o);
+    };
+    triple(src, a);
+    triple(src + 6 * P, b);
   }
   QUATREGION_BATCH_ALWAYS_INLINE static void store3x2(const V (&a)[3], const V (&b)[3],
                                                       T* dst) noexcept {
-    if constexpr (sizeof(T) == 8) {
-      const auto triple = [](const V(&in)[3], double* d) QUATREGION_BATCH_LAMBDA_INLINE {
-        const __m256d x = in[0], y = in[1], z = in[2];
-        const __m256d p0 = _mm256_unpacklo_pd(x, y);         // x0 y0 | x2 y2
-        const __m256d p1 = _mm256_shuffle_pd(z, x, 0b1010);  // z0 x1 | z2 x3
-        const __m256d p2 = _mm256_unpackhi_pd(y, z);         // y1 z1 | y3 z3
-        _mm_storeu_pd(d, _mm256_castpd256_pd128(p0));
-        _mm_storeu_pd(d + 2, _mm256_castpd256_pd128(p1));
-        _mm256_storeu_pd(d + 4, _mm256_blend_pd(p2, p0, 0b1100));
-        _mm_storeu_pd(d + 8, _mm256_extractf128_pd(p1, 1));
-        _mm_storeu_pd(d + 10, _mm256_extractf128_pd(p2, 1));
-      };
-      triple(a, dst);
-      triple(b, dst + 12);
-    } else {
-      const auto triple = [](const V(&in)[3], float* d) QUATREGION_BATCH_LAMBDA_INLINE {
-        const __m256 x = in[0], y = in[1], z = in[2];
-        const __m256 t0 = _mm256_unpacklo_ps(x, y);
-        const __m256 t1 = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(1, 1, 0, 0));
-        const __m256 t2 = _mm256_shuffle_ps(y, z, _MM_SHUFFLE(1, 1, 1, 1));
-        const __m256 t3 = _mm256_unpackhi_ps(x, y);
-        const __m256 t4 = _mm256_shuffle_ps(z, x, _MM_SHUFFLE(3, 3, 2, 2));
-        const __m256 t5 = _mm256_unpackhi_ps(y, z);
-        const __m256 m0 = _mm256_shuffle_ps(t0, t1, _MM_SHUFFLE(2, 0, 1, 0));  // x0 y0 z0 x1 |
-        const __m256 m1 = _mm256_shuffle_ps(t2, t3, _MM_SHUFFLE(1, 0, 2, 0));  // y1 z1 x2 y2 |
-        const __m256 m2 = _mm256_shuffle_ps(t4, t5, _MM_SHUFFLE(3, 2, 2, 0));  // z2 x3 y3 z3 |
-        _mm_storeu_ps(d, _mm256_castps256_ps128(m0));
-        _mm_storeu_ps(d + 4, _mm256_castps256_ps128(m1));
-        _mm256_storeu_ps(d + 8, _mm256_blend_ps(m2, m0, 0xF0));
-        _mm_storeu_ps(d + 16, _mm256_extractf128_ps(m1, 1));
-        _mm_storeu_ps(d + 20, _mm256_extractf128_ps(m2, 1));
-      };
-      triple(a, dst);
-      triple(b, dst + 24);
-    }
+    const auto triple = [](const V(&in)[3], T* d) QUATREGION_BATCH_LAMBDA_INLINE {
+      R m[3];
+      pieces3(in, m);
+      st_low(d, m[0]);                         // piece 0
+      st_pair(d + P, d + 4 * P, m[1]);         // pieces 1 and 4
+      st256(d + 2 * P, low_high(m[2], m[0]));  // pieces 2 and 3
+      st_high(d + 5 * P, m[2]);                // piece 5
+    };
+    triple(a, dst);
+    triple(b, dst + 6 * P);
   }
   /// W records of 9 scalars (column-major matrices) -> 9 registers. Scalars 0..7 of each
   /// record by 128-bit loads and in-lane unpacks (double) or 4 x 4 transposes within each
