@@ -575,7 +575,7 @@ void matrix2quat(const T* src, std::size_t n, T* dst) noexcept {
 /// interleaved records directly with 15 masked unaligned loads per 3 registers (no
 /// transposes) was slower here (line-splitting loads), docs/benchmarks.md. On AVX2 the
 /// records move partly by 256-bit loads and stores, 4 registers per step
-/// (aos::load3x2/store3x2: 4 loads or stores per register instead of 6).
+/// (aos::load3x2/store3x2: 5 loads or stores per register instead of 6).
 template <class A, class T>
 void rotate_one(const T* m, const T* src, std::size_t n, T* dst) noexcept {
   using X = aos<T, A>;
