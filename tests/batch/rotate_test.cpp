@@ -157,24 +157,24 @@ TEMPLATE_TEST_CASE("batch rotate: a span whose only out-of-range element is of o
         v[i] = vector3<T>(T(i % 9) - T(4), T(0.5), T(1) / T(i + 1));
       }
       switch (kind) {
-        case 0:
+        case 0:  // |q|^2 above the range
           q[at] = huge * q[at];
-          break;  // |q|^2 above the range
-        case 1:
+          break;
+        case 1:  // below it
           q[at] = tiny * q[at];
-          break;  // below it
-        case 2:
+          break;
+        case 2:  // |v|^2 above it
           v[at] = vector3<T>(huge, T(0), -huge);
-          break;  // |v|^2 above it
-        case 3:
+          break;
+        case 3:  // below it (not zero)
           v[at] = vector3<T>(tiny, tiny, T(0));
-          break;  // below it (not zero)
-        case 4:
+          break;
+        case 4:  // |q|^2 overflows
           q[at].x = L::max();
-          break;  // |q|^2 overflows
-        default:
+          break;
+        default:  // a subnormal v (its |v|^2 underflows to 0)
           v[at] = vector3<T>(T(3e5) * sub, -T(1e5) * sub, sub);
-          break;  // subnormal v
+          break;
       }
       for (simd_level level : all_levels) {
         INFO("kind " << kind << " at " << at << " level " << batch::to_string(level));
