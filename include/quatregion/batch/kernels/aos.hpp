@@ -390,10 +390,10 @@ struct aos<T, A, std::enable_if_t<std::is_base_of_v<xsimd::avx2, A>>> {
                             _mm256_unpackhi_pd(c[3], c[4]),        _mm256_unpackhi_pd(c[5], c[6]),
                             _mm256_unpackhi_pd(c[7], c[8])};
       for (std::size_t k = 0; k < 9; ++k) {
-        _mm_storeu_pd(dst + 2 * k, _mm256_castpd256_pd128(p[k]));
+        st_low(dst + 2 * k, p[k]);
       }
       for (std::size_t k = 0; k < 9; ++k) {
-        _mm_storeu_pd(dst + 18 + 2 * k, _mm256_extractf128_pd(p[k], 1));
+        st_high(dst + 18 + 2 * k, p[k]);
       }
     } else {
       alignas(32) T ninth[W];

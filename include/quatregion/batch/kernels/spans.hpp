@@ -583,6 +583,12 @@ void rotate_one(const T* m, const T* src, std::size_t n, T* dst) noexcept {
   const V m00(m[0]), m10(m[1]), m20(m[2]), m01(m[3]), m11(m[4]), m21(m[5]), m02(m[6]), m12(m[7]),
       m22(m[8]);
   std::size_t b = 0;
+  // m v for one register of vectors, in the one order every path uses.
+  const auto apply = [&](const V(&v)[3], V(&o)[3]) QUATREGION_BATCH_LAMBDA_INLINE {
+    o[0] = xsimd::fma(m02, v[2], xsimd::fma(m01, v[1], m00 * v[0]));
+    o[1] = xsimd::fma(m12, v[2], xsimd::fma(m11, v[1], m10 * v[0]));
+    o[2] = xsimd::fma(m22, v[2], xsimd::fma(m21, v[1], m20 * v[0]));
+  };
   const auto block = [&]<store_mode M>(std::size_t cnt) QUATREGION_BATCH_LAMBDA_INLINE {
     V v[3];
     if constexpr (M == store_mode::partial) {
@@ -590,9 +596,8 @@ void rotate_one(const T* m, const T* src, std::size_t n, T* dst) noexcept {
     } else {
       X::load3(src + 3 * b, v);
     }
-    const V o[3] = {xsimd::fma(m02, v[2], xsimd::fma(m01, v[1], m00 * v[0])),
-                    xsimd::fma(m12, v[2], xsimd::fma(m11, v[1], m10 * v[0])),
-                    xsimd::fma(m22, v[2], xsimd::fma(m21, v[1], m20 * v[0]))};
+    V o[3];
+    apply(v, o);
     if constexpr (M == store_mode::partial) {
       store_aos<T, A, 3>(o, cnt, dst + 3 * b);
     } else {
@@ -610,9 +615,7 @@ void rotate_one(const T* m, const T* src, std::size_t n, T* dst) noexcept {
       }
       V o[U][3];
       for (std::size_t h = 0; h < U; ++h) {
-        o[h][0] = xsimd::fma(m02, v[h][2], xsimd::fma(m01, v[h][1], m00 * v[h][0]));
-        o[h][1] = xsimd::fma(m12, v[h][2], xsimd::fma(m11, v[h][1], m10 * v[h][0]));
-        o[h][2] = xsimd::fma(m22, v[h][2], xsimd::fma(m21, v[h][1], m20 * v[h][0]));
+        apply(v[h], o[h]);
       }
       for (std::size_t h = 0; h < U; h += 2) {
         X::store3x2(o[h], o[h + 1], dst + 3 * (b + h * W));
