@@ -307,11 +307,24 @@ struct record_result {
   return r;
 }
 
+/// parse_record's default number reader: std::from_chars in chars_format::general.
+struct from_chars_reader {
+  std::from_chars_result operator()(const char* first, const char* last, double& v) const noexcept {
+    return std::from_chars(first, last, v, std::chars_format::general);
+  }
+};
+
 /// Splits `line` into exactly `expected` numbers written to out[0..expected) (the record
 /// rules of the file comment). The line has no newline and no trailing '\r'. A rejected line
 /// that holds a control byte anywhere is reported as token_status::binary (field 0).
+///
+/// `read` reads the number at the start of a field, as from_chars_reader does. A faster one
+/// may be given (the CLI's, src/cli/fast_number.hpp), on one condition: whenever it reports
+/// success, its pointer and value are std::from_chars's; it may fail on anything it does not
+/// handle, and such a field is read again by parse_number.
+template <class Reader = from_chars_reader>
 [[nodiscard]] inline record_result parse_record(std::string_view line, std::size_t expected,
-                                                double* out) noexcept {
+                                                double* out, const Reader& read = {}) noexcept {
   record_result r;
   const char* p = line.data();
   const char* const e = line.data() + line.size();
@@ -359,10 +372,10 @@ struct record_result {
                    std::string_view(start, static_cast<std::size_t>(token_end(start) - start)),
                    total});
     }
-    // Fast path: from_chars finds the end of the number itself; anything unusual (a '+',
+    // Fast path: the reader finds the end of the number itself; anything unusual (a '+',
     // a range error, trailing text) goes through parse_number on the whole token.
     double& v = out[field - 1];
-    const auto [ptr, ec] = std::from_chars(p, e, v, std::chars_format::general);
+    const auto [ptr, ec] = read(p, e, v);
     const bool at_sep = ptr == e || *ptr == ',' || is_blank(*ptr);
     if (ec != std::errc{} || !at_sep || !std::isfinite(v)) {
       const char* end = token_end(start);
