@@ -17,6 +17,7 @@ packages=(
   libbenchmark-dev             # the benchmarks
   libcli11-dev                 # the CLI
   libdragonbox-dev             # the CLI's shortest number printing (src/cli/shortest.hpp)
+  libfast-float-dev            # the CLI's record reader, numpy's %.18e numbers (src/cli/fast_number.hpp)
   libxsimd-dev                 # the SIMD batch kernels and the quatregion::batch component
   pkg-config                   # the pkg-config packaging test (pkgconf)
   git                          # .ci/format.sh and the docs-commands test list the tree's files

@@ -21,9 +21,9 @@ endif()
 # expression; without it batch.hpp compiles its kernels inline or runs its scalar loop.
 target_link_libraries(quatregion_cli PRIVATE $<TARGET_NAME_IF_EXISTS:quatregion_batch>)
 
-# Shortest round-trip printing: Dragonbox where found, else std::to_chars (shortest.cmake).
-include("${CMAKE_CURRENT_SOURCE_DIR}/shortest.cmake")
-target_link_libraries(quatregion_cli PRIVATE quatregion_cli_shortest)
+# Number text: Dragonbox and fast_float where found, else <charconv> (numbers.cmake).
+include("${CMAKE_CURRENT_SOURCE_DIR}/numbers.cmake")
+target_link_libraries(quatregion_cli PRIVATE quatregion_cli_numbers)
 
 # Installed as a program, deliberately outside the library's export set (consumers of
 # quatregion::quatregion never need CLI11).

@@ -24,6 +24,7 @@
 #include <system_error>
 #include <vector>
 
+#include "fast_number.hpp"
 #include "shortest.hpp"
 
 namespace quatregion::cli {
@@ -45,7 +46,13 @@ using parse_result = io::record_result;
 using io::has_control_byte;
 using io::is_blank;
 using io::parse_number;
-using io::parse_record;
+
+/// io::parse_record with the CLI's number reader (fast_number.hpp): the same results, faster
+/// on numpy's "%.18e" numbers.
+[[nodiscard]] inline parse_result parse_record(std::string_view line, std::size_t expected,
+                                               double* out) noexcept {
+  return io::parse_record(line, expected, out, number_reader{});
+}
 
 /// A token as it may be shown in a message: io::escape (at most 40 bytes; printable ASCII as
 /// is, every other byte as \xNN), so garbage input cannot garble the terminal.

@@ -747,7 +747,17 @@ if(QUATREGION_CLI_DRAGONBOX)
   add_executable(cli_shortest_test shortest_test.cpp)
   target_include_directories(cli_shortest_test PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
   target_link_libraries(cli_shortest_test PRIVATE quatregion::quatregion quatregion_catch_main
-                        quatregion_cli_shortest $<TARGET_NAME_IF_EXISTS:quatregion_dev_flags>)
+                        quatregion_cli_numbers $<TARGET_NAME_IF_EXISTS:quatregion_dev_flags>)
   add_test(NAME cli_shortest_test COMMAND cli_shortest_test --rng-seed time)
   set_tests_properties(cli_shortest_test PROPERTIES LABELS cli TIMEOUT 300)
 endif()
+
+# --- the record reader against std::from_chars (a unit test of src/cli/fast_number.hpp) ------
+# Built in every configuration: without fast_float the reader is std::from_chars, and the
+# record comparison still checks the CLI's parse_record against the library's.
+add_executable(cli_fast_number_test fast_number_test.cpp)
+target_include_directories(cli_fast_number_test PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
+target_link_libraries(cli_fast_number_test PRIVATE quatregion::quatregion quatregion_catch_main
+                      quatregion_cli_numbers $<TARGET_NAME_IF_EXISTS:quatregion_dev_flags>)
+add_test(NAME cli_fast_number_test COMMAND cli_fast_number_test --rng-seed time)
+set_tests_properties(cli_fast_number_test PROPERTIES LABELS cli TIMEOUT 300)
