@@ -41,10 +41,10 @@ endfunction()
 
 quatregion_add_fuzzer(record_fuzzer record_fuzzer.cpp)
 target_include_directories(record_fuzzer PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
-# The CLI's shortest printing (Dragonbox where found), which the fuzzer compares with
-# std::to_chars byte for byte.
-include("${PROJECT_SOURCE_DIR}/src/cli/shortest.cmake")
-target_link_libraries(record_fuzzer PRIVATE quatregion_cli_shortest)
+# The CLI's number text (Dragonbox and fast_float where found), which the fuzzer compares
+# with std::to_chars byte for byte and with the library's own tokenizer.
+include("${PROJECT_SOURCE_DIR}/src/cli/numbers.cmake")
+target_link_libraries(record_fuzzer PRIVATE quatregion_cli_numbers)
 
 foreach(_family quaternion euler matrix classify simulate)
   quatregion_add_fuzzer(${_family}_fuzzer ${_family}_fuzzer.cpp)

@@ -10,7 +10,8 @@
 //    angles (-180, 180] x [-90, 90] or [0, 180] x (-180, 180] (or radians), quaternions of
 //    unit norm with w >= 0, rotation matrices with entries in [-1, 1];
 //  - the tokenizer agrees with itself: a record's fields split by io::split_fields read one by
-//    one with io::parse_number give the same numbers as io::parse_record; escaped text is
+//    one with io::parse_number give the same numbers as io::parse_record, and the CLI's
+//    parse_record (its faster number reader) gives the same record, bit for bit; escaped text is
 //    printable ASCII only; the same line as a maneuver file parses without crashing;
 //  - error messages are built without touching memory out of bounds (ASan).
 #include <array>
@@ -122,12 +123,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const char c : io::escape(line, line.size())) {
       check(c >= 0x20 && c < 0x7f);
     }
+    std::array<double, max_fields> a{};
+    const io::record_result whole = io::parse_record(line, nf, a.data());
     {
       std::array<std::string_view, max_fields> tok{};
-      std::array<double, max_fields> a{};
       std::array<double, max_fields> b{};
       const io::record_result split = io::split_fields(line, tok.data(), nf);
-      const io::record_result whole = io::parse_record(line, nf, a.data());
       if (whole.ok()) {
         check(split.ok() && split.found == nf);
         for (std::size_t i = 0; i < nf; ++i) {
@@ -145,6 +146,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     std::array<double, max_fields> in{};
     const parse_result pr = parse_record(line, nf, in.data());
+    // The CLI's number reader (fast_number.hpp) changes nothing the library's tokenizer gives.
+    check(pr.status == whole.status && pr.field == whole.field && pr.found == whole.found &&
+          pr.token == whole.token);
+    for (std::size_t i = 0; pr.ok() && i < nf; ++i) {
+      check(std::memcmp(&in[i], &a[i], sizeof(double)) == 0);
+    }
     if (!pr.ok()) {
       const std::string msg = describe(pr, nf, "fields");
       check(!msg.empty());
