@@ -13,29 +13,28 @@ if(TARGET quatregion_cli_numbers)
   return()
 endif()
 add_library(quatregion_cli_numbers INTERFACE)
-find_package(dragonbox CONFIG QUIET)
-if(TARGET dragonbox::dragonbox AND dragonbox_VERSION VERSION_GREATER_EQUAL 1.1)
-  get_target_property(_quatregion_dragonbox_inc dragonbox::dragonbox INTERFACE_INCLUDE_DIRECTORIES)
-  target_include_directories(quatregion_cli_numbers SYSTEM INTERFACE ${_quatregion_dragonbox_inc})
-  target_compile_definitions(quatregion_cli_numbers INTERFACE QUATREGION_CLI_DRAGONBOX)
-  set(QUATREGION_CLI_DRAGONBOX ON)
-  message(STATUS "quatregion CLI: shortest printing by Dragonbox ${dragonbox_VERSION}")
-else()
-  set(QUATREGION_CLI_DRAGONBOX OFF)
-  message(STATUS "quatregion CLI: Dragonbox not found (libdragonbox-dev): shortest printing "
-                 "by std::to_chars (the same output, slower)")
-endif()
-# fast_float_VERSION: 3.9 is what is tested (Debian 12); compute_float and to_float, the two
-# functions fast_number.hpp calls, keep their signatures in the later releases.
-find_package(FastFloat CONFIG QUIET)
-if(TARGET FastFloat::fast_float AND FastFloat_VERSION VERSION_GREATER_EQUAL 3.9)
-  get_target_property(_quatregion_fast_float_inc FastFloat::fast_float INTERFACE_INCLUDE_DIRECTORIES)
-  target_include_directories(quatregion_cli_numbers SYSTEM INTERFACE ${_quatregion_fast_float_inc})
-  target_compile_definitions(quatregion_cli_numbers INTERFACE QUATREGION_CLI_FAST_FLOAT)
-  set(QUATREGION_CLI_FAST_FLOAT ON)
-  message(STATUS "quatregion CLI: numpy's %.18e numbers read with fast_float ${FastFloat_VERSION}")
-else()
-  set(QUATREGION_CLI_FAST_FLOAT OFF)
-  message(STATUS "quatregion CLI: fast_float not found (libfast-float-dev): numbers read by "
-                 "std::from_chars (the same values, slower)")
-endif()
+# _quatregion_cli_number_library(PACKAGE TARGET MIN_VERSION DEFINE FOUND MISSING): finds the
+# header-only PACKAGE (CONFIG mode); when its TARGET is there at MIN_VERSION or later, adds its
+# include directories and DEFINE to quatregion_cli_numbers. Sets DEFINE to ON or OFF in the
+# caller's scope and prints FOUND (with the version) or MISSING.
+function(_quatregion_cli_number_library package target min_version define found missing)
+  find_package(${package} CONFIG QUIET)
+  if(TARGET ${target} AND ${package}_VERSION VERSION_GREATER_EQUAL ${min_version})
+    get_target_property(_include ${target} INTERFACE_INCLUDE_DIRECTORIES)
+    target_include_directories(quatregion_cli_numbers SYSTEM INTERFACE ${_include})
+    target_compile_definitions(quatregion_cli_numbers INTERFACE ${define})
+    set(${define} ON PARENT_SCOPE)
+    message(STATUS "quatregion CLI: ${found} ${${package}_VERSION}")
+  else()
+    set(${define} OFF PARENT_SCOPE)
+    message(STATUS "quatregion CLI: ${missing}")
+  endif()
+endfunction()
+_quatregion_cli_number_library(dragonbox dragonbox::dragonbox 1.1 QUATREGION_CLI_DRAGONBOX
+  "shortest printing by Dragonbox"
+  "Dragonbox not found (libdragonbox-dev): shortest printing by std::to_chars (the same output, slower)")
+# fast_float 3.9 is what is tested (Debian 12); compute_float and to_float, the two functions
+# fast_number.hpp calls, keep their signatures in the later releases.
+_quatregion_cli_number_library(FastFloat FastFloat::fast_float 3.9 QUATREGION_CLI_FAST_FLOAT
+  "numpy's %.18e numbers read with fast_float"
+  "fast_float not found (libfast-float-dev): numbers read by std::from_chars (the same values, slower)")

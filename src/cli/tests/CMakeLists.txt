@@ -741,23 +741,21 @@ cli_bad(rigid_body_overflow "the state stopped being finite after t = [0-9.e+-]+
 cli_case(rigid_body_torque_header --stdout-is "2,0,0,1,4,2"
          -- sh -c [[f=$(mktemp) && trap 'rm -f "$f"' EXIT && printf 't_start,t_end,frame,mx,my,mz\n0,10,Body,0,0,2\n' > "$f" && "$0" rigid-body --inertia 2 3 4 --omega 0 0 0 --rad --torque "$f" --duration 2 --dt 0.5 | tail -n 1 | cut -d, -f1,6-8,11-12]] ${Q})
 
-# --- the shortest printing against std::to_chars (a unit test of src/cli/shortest.hpp) -------
-# Built where the CLI prints with Dragonbox (otherwise shortest_chars is std::to_chars itself).
-if(QUATREGION_CLI_DRAGONBOX)
-  add_executable(cli_shortest_test shortest_test.cpp)
-  target_include_directories(cli_shortest_test PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
-  target_link_libraries(cli_shortest_test PRIVATE quatregion::quatregion quatregion_catch_main
+# --- unit tests of the CLI's number text (src/cli/numbers.cmake), Catch2 ----------------------
+function(cli_unit_test name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
+  target_link_libraries(${name} PRIVATE quatregion::quatregion quatregion_catch_main
                         quatregion_cli_numbers $<TARGET_NAME_IF_EXISTS:quatregion_dev_flags>)
-  add_test(NAME cli_shortest_test COMMAND cli_shortest_test --rng-seed time)
-  set_tests_properties(cli_shortest_test PROPERTIES LABELS cli TIMEOUT 300)
+  add_test(NAME ${name} COMMAND ${name} --rng-seed time)
+  set_tests_properties(${name} PROPERTIES LABELS cli TIMEOUT 300)
+endfunction()
+# The shortest printing against std::to_chars (src/cli/shortest.hpp): built where the CLI
+# prints with Dragonbox (otherwise shortest_chars is std::to_chars itself).
+if(QUATREGION_CLI_DRAGONBOX)
+  cli_unit_test(cli_shortest_test shortest_test.cpp)
 endif()
-
-# --- the record reader against std::from_chars (a unit test of src/cli/fast_number.hpp) ------
-# Built in every configuration: without fast_float the reader is std::from_chars, and the
-# record comparison still checks the CLI's parse_record against the library's.
-add_executable(cli_fast_number_test fast_number_test.cpp)
-target_include_directories(cli_fast_number_test PRIVATE "${PROJECT_SOURCE_DIR}/src/cli")
-target_link_libraries(cli_fast_number_test PRIVATE quatregion::quatregion quatregion_catch_main
-                      quatregion_cli_numbers $<TARGET_NAME_IF_EXISTS:quatregion_dev_flags>)
-add_test(NAME cli_fast_number_test COMMAND cli_fast_number_test --rng-seed time)
-set_tests_properties(cli_fast_number_test PROPERTIES LABELS cli TIMEOUT 300)
+# The record reader against std::from_chars (src/cli/fast_number.hpp): built in every
+# configuration; without fast_float the reader is std::from_chars, and the record comparison
+# still checks the CLI's parse_record against the library's.
+cli_unit_test(cli_fast_number_test fast_number_test.cpp)
