@@ -6,8 +6,8 @@
 /// 'e', a sign and two exponent digits ("-5.351355752891954198e-01"). Those 19 significant
 /// digits fit a 64-bit integer exactly, so the decimal value is w * 10^q with w and q known
 /// exactly after a fixed-shape scan: two 8-byte words checked and converted by SWAR (no
-/// loop over the digits, no branch but the one on the shape). Rounding w * 10^q to the nearest
-/// double is the solved part, and it is left to the fast_float library (Debian
+/// loop over the digits, and the whole shape tested in one combined branch). Rounding w * 10^q to
+/// the nearest double is the solved part, and it is left to the fast_float library (Debian
 /// libfast-float-dev, header only): its `compute_float` (the Eisel-Lemire step that
 /// `fast_float::from_chars` and libstdc++ 12's `std::from_chars` run on the same w and q) and
 /// `to_float`. Where that step cannot decide (a value within an ulp fraction of a halfway
@@ -20,13 +20,15 @@
 /// compares the CLI's parse_record with the library's.
 ///
 /// Without fast_float (QUATREGION_CLI_FAST_FLOAT undefined), or on a big-endian machine (the
-/// SWAR words assume little-endian byte order), this is std::from_chars itself.
+/// SWAR words assume little-endian byte order), this is parse_record's default reader,
+/// io::from_chars_reader (std::from_chars) itself.
 #pragma once
 
 #include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <quatregion/io/tokenizer.hpp>
 #include <system_error>
 
 #if defined(QUATREGION_CLI_FAST_FLOAT)
@@ -120,7 +122,7 @@ struct number_reader {
       }
     }
 #endif
-    return std::from_chars(first, last, v, std::chars_format::general);
+    return io::from_chars_reader{}(first, last, v);
   }
 };
 
