@@ -74,6 +74,15 @@ std::string shape(bool negative, const std::string& digits, int exponent, char e
   return buf;
 }
 
+/// A double with random digits and a random exponent of the form's range: [1, 10) x 10^k,
+/// k in [-99, 99].
+template <class Engine>
+double random_in_range(Engine& g) {
+  std::uniform_real_distribution<double> mant(1.0, 10.0);
+  std::uniform_int_distribution<int> scale(-99, 99);
+  return mant(g) * std::pow(10.0, scale(g));
+}
+
 #if defined(QUATREGION_CLI_FAST_FLOAT)
 /// True if the fast path itself reads the text (it does not hand it to std::from_chars).
 bool fast(const std::string& text) {
@@ -113,11 +122,9 @@ TEST_CASE("number_reader: random digits at every exponent, both signs and both e
 
 TEST_CASE("number_reader: numpy's text of random doubles at every scale", "[cli][fast_number]") {
   auto g = quatregion::test::make_engine(2);
-  std::uniform_real_distribution<double> mant(1.0, 10.0);
-  std::uniform_int_distribution<int> scale(-99, 99);
   tally t;
   for (int k = 0; k < 200000; ++k) {
-    const double v = (k & 1 ? -1.0 : 1.0) * mant(g) * std::pow(10.0, scale(g));
+    const double v = (k & 1 ? -1.0 : 1.0) * random_in_range(g);
     const std::string s = e18(v);
     t.check(s);
     // numpy's 19 digits always read back as the double they were printed from.
@@ -127,21 +134,24 @@ TEST_CASE("number_reader: numpy's text of random doubles at every scale", "[cli]
       ++t.wrong;
     }
   }
-  // The unit quaternion components of bench/cli_pipeline.py's input.
+  // The unit quaternion components of bench/cli_pipeline.py's input (normal samples
+  // normalised, as it makes them).
   std::normal_distribution<double> n01;
-  for (int k = 0; k < 200000; ++k) {
-    t.check(e18(n01(g)));
+  for (int k = 0; k < 50000; ++k) {
+    const double q[4] = {n01(g), n01(g), n01(g), n01(g)};
+    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    for (const double c : q) {
+      t.check(e18(c / norm));
+    }
   }
   CHECK(t.wrong == 0);
 }
 
 TEST_CASE("number_reader: halfway points and their neighbours", "[cli][fast_number]") {
   auto g = quatregion::test::make_engine(3);
-  std::uniform_real_distribution<double> mant(1.0, 10.0);
-  std::uniform_int_distribution<int> scale(-99, 99);
   tally t;
   for (int k = 0; k < 20000; ++k) {
-    const double v = mant(g) * std::pow(10.0, scale(g));
+    const double v = random_in_range(g);
     const double next = std::nextafter(v, 2.0 * v);
     // The midpoint's 19-digit text, and the texts one unit of the last digit either side.
     const long double mid = (static_cast<long double>(v) + static_cast<long double>(next)) / 2;
